@@ -1,0 +1,88 @@
+// The three-link planar biped of Aoustin & Formalskii: parameters, kinematics and the matrices D, C, E
+// of the equations of motion (1), (3) and the Appendix.
+//
+// Coordinates q = (α1, α2, α3, x, y): α_i is the absolute angle of link i from the vertical, positive
+// counter-clockwise (the distal end of an upright link moves toward −X); (x, y) is the leg tip a.
+// Link 1 = coupled shins ab, 2 = coupled thighs bc, 3 = trunk cd.
+#pragma once
+
+#include <Eigen/Core>
+
+namespace jumpsim {
+
+using Vec2 = Eigen::Vector2d;
+using Vec3 = Eigen::Vector3d;
+using Vec5 = Eigen::Matrix<double, 5, 1>;
+using Mat3 = Eigen::Matrix3d;
+using Mat5 = Eigen::Matrix<double, 5, 5>;
+
+// One rigid link (Table 1).
+struct Link {
+  double length;   // l_i, m
+  double mass;     // m_i, kg
+  double inertia;  // I_i about the link's centre of mass, kg·m²
+  double com;      // s_i, distance of the centre of mass from the lower joint, m
+};
+
+// Physical parameters of the biped; defaults are the paper's Table 1.
+struct Biped {
+  double gravity = 9.81;               // g, m/s²
+  Link shin{0.5, 9.2, 1.1, 0.18};      // link 1, ab (both shins together)
+  Link thigh{0.41, 17.2, 0.51, 0.23};  // link 2, bc (both thighs together)
+  Link trunk{0.84, 48.6, 3.91, 0.39};  // link 3, cd
+};
+
+// Constants derived once from Biped; everything downstream takes a Model.
+struct Model {
+  Biped biped;
+  double l1, l2, l3;  // link lengths, m
+  double K1;          // m1 s1 + (m2 + m3) l1, kg·m
+  double K2;          // m2 s2 + m3 l2, kg·m
+  double K3;          // m3 s3, kg·m
+  double M;           // m1 + m2 + m3, kg
+  double J1;          // d11 = I1 + m1 s1² + (m2 + m3) l1², kg·m²
+  double J2;          // d22 = I2 + m2 s2² + m3 l2², kg·m²
+  double J3;          // d33 = I3 + m3 s3², kg·m²
+  double g;           // m/s²
+};
+
+Model make_model(const Biped& biped);
+
+// Inertia matrix D(α) of (1), symmetric positive definite (Appendix).
+Mat5 inertia_matrix(const Model& m, const Vec5& q);
+// Matrix C(α) of (1), acting on [q̇²] = (α̇1², α̇2², α̇3², ẋ², ẏ²) (Appendix).
+Mat5 coriolis_matrix(const Model& m, const Vec5& q);
+// g E [sin q] of (1): E = diag(−K1, −K2, −K3, 0, M), [sin q] = (sin α1, sin α2, sin α3, 0, 1).
+Vec5 gravity_vector(const Model& m, const Vec5& q);
+// h = C(α)[q̇²] + g E [sin q]: everything of (1) that is not D q̈ or a generalized force.
+Vec5 bias_vector(const Model& m, const Vec5& q, const Vec5& qd);
+
+// Knee angle φb = π + α1 − α2 and hip angle φc = π + α2 − α3 (π = straight), rad.
+double knee_angle(const Vec5& q);
+double hip_angle(const Vec5& q);
+inline double knee_rate(const Vec5& qd) { return qd[0] - qd[1]; }  // φ̇b, rad/s
+inline double hip_rate(const Vec5& qd) { return qd[1] - qd[2]; }   // φ̇c, rad/s
+
+// Joint and centre-of-mass positions of every link (forward kinematics, Fig. 2).
+struct Pose {
+  Vec2 a, b, c, d;     // leg tip, knee, hip, head, m
+  Vec2 G1, G2, G3;     // centres of mass of the links, m
+  Vec2 G;              // centre of mass of the biped, m
+};
+Pose forward_kinematics(const Model& m, const Vec5& q);
+
+// Centre of mass (6) and its velocity (9): x_G, y_G, ẋ_G, ẏ_G.
+struct CentreOfMass {
+  double x, y, dx, dy;
+};
+CentreOfMass centre_of_mass(const Model& m, const Vec5& q, const Vec5& qd);
+
+// Kinetic energy T = ½ q̇ᵀ D q̇, J.
+double kinetic_energy(const Model& m, const Vec5& q, const Vec5& qd);
+// Gravitational potential energy V = M g y_G, J.
+double potential_energy(const Model& m, const Vec5& q);
+// Angular momentum about the centre of mass G, summed link by link from their own velocities
+// (independent of D), kg·m²/s, counter-clockwise positive.
+double angular_momentum_about_com(const Model& m, const Vec5& q, const Vec5& qd);
+
+}  // namespace jumpsim

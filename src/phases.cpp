@@ -1,0 +1,26 @@
+#include "phases.hpp"
+
+namespace jumpsim {
+
+std::string_view phase_name(Phase p) {
+  switch (p) {
+    case Phase::crouch:
+      return "crouch";
+    case Phase::thrust:
+      return "thrust";
+    case Phase::flight_ascent:
+      return "flight_ascent";
+    case Phase::flight_descent:
+      return "flight_descent";
+    case Phase::straighten:
+      return "straighten";
+  }
+  return "unknown";
+}
+
+Contact phase_contact(Phase p) {
+  return (p == Phase::flight_ascent || p == Phase::flight_descent) ? Contact::flight
+                                                                   : Contact::support;
+}
+
+}  // namespace jumpsim

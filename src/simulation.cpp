@@ -1,0 +1,667 @@
+// odeint's stepper copy constructors trip g++ 12's uninitialised-use analysis (see toolchain notes).
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
+
+#include "simulation.hpp"
+
+#include <algorithm>
+#include <boost/math/tools/minima.hpp>
+#include <boost/math/tools/toms748_solve.hpp>
+#include <boost/numeric/odeint.hpp>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+
+#include "dynamics.hpp"
+#include "energy.hpp"
+#include "impact.hpp"
+
+namespace jumpsim {
+
+std::string_view status_name(Status s) {
+  switch (s) {
+    case Status::ok:
+      return "ok";
+    case Status::unplanned_takeoff:
+      return "unplanned_takeoff";
+    case Status::crouch_not_converged:
+      return "crouch_not_converged";
+    case Status::no_takeoff:
+      return "no_takeoff";
+    case Status::ground_penetration:
+      return "ground_penetration";
+    case Status::no_touchdown:
+      return "no_touchdown";
+    case Status::pulling_ground:
+      return "pulling_ground";
+    case Status::fall:
+      return "fall";
+    case Status::non_finite:
+      return "non_finite";
+    case Status::step_limit:
+      return "step_limit";
+  }
+  return "unknown";
+}
+
+bool is_numerical_failure(Status s) { return s == Status::non_finite || s == Status::step_limit; }
+
+State initial_state() {
+  State x{};
+  x.fill(0.0);
+  return x;
+}
+
+namespace {
+
+Vec5 q_of(const State& x) { return Vec5(x[0], x[1], x[2], x[3], x[4]); }
+Vec5 qd_of(const State& x) { return Vec5(x[5], x[6], x[7], x[8], x[9]); }
+
+// Torques and accelerations at one state: the shared core of the right-hand side and the samples.
+struct Point {
+  Accel acc;
+  double Gamma_b_act, Gamma_bs, Gamma_b, Gamma_cs, Gamma_c_act;
+  double phi_b, phi_c, dphi_b, dphi_c;
+};
+
+Point solve_point(const PhaseContext& ctx, const State& x) {
+  const Vec5 q = q_of(x), qd = qd_of(x);
+  const Params& p = *ctx.params;
+  Point pt;
+  pt.phi_b = knee_angle(q);
+  pt.phi_c = hip_angle(q);
+  pt.dphi_b = knee_rate(qd);
+  pt.dphi_c = hip_rate(qd);
+  pt.Gamma_b_act =
+      knee_actuator_torque(p.control, ctx.phase, ctx.floor_active, pt.phi_b, pt.dphi_b);
+  pt.Gamma_bs = knee_spring_torque(p.springs, pt.phi_b);
+  pt.Gamma_b = pt.Gamma_b_act + pt.Gamma_bs;  // (22)
+  pt.acc = constrained_dynamics(*ctx.model, phase_contact(ctx.phase), q, qd, pt.Gamma_b);
+  pt.Gamma_cs = hip_spring_torque(p.springs, pt.phi_c);
+  pt.Gamma_c_act = pt.acc.Gamma_c - pt.Gamma_cs;  // the drive supplies what the spring does not
+  return pt;
+}
+
+}  // namespace
+
+void state_derivative(const PhaseContext& ctx, const State& x, State& dxdt) {
+  const Point pt = solve_point(ctx, x);
+  const bool flight = phase_contact(ctx.phase) == Contact::flight;
+  for (int i = 0; i < 3; ++i) dxdt[i] = x[5 + i];
+  dxdt[3] = 0.0;                      // x ≡ 0 in every phase
+  dxdt[4] = flight ? x[9] : 0.0;      // y ≡ 0 in support
+  for (int i = 0; i < 5; ++i) dxdt[5 + i] = pt.acc.qdd[i];
+  dxdt[10] = drive_power(pt.Gamma_b_act, pt.dphi_b, pt.Gamma_c_act, pt.dphi_c);  // (24)
+}
+
+Sample evaluate(const PhaseContext& ctx, double t, const State& x) {
+  const Model& m = *ctx.model;
+  const Point pt = solve_point(ctx, x);
+  Sample s;
+  s.t = t;
+  s.phase = ctx.phase;
+  s.q = q_of(x);
+  s.qd = qd_of(x);
+  s.phi_b = pt.phi_b;
+  s.phi_c = pt.phi_c;
+  s.dphi_b = pt.dphi_b;
+  s.dphi_c = pt.dphi_c;
+  s.G = centre_of_mass(m, s.q, s.qd);
+  s.foot_rise = s.q[4];
+  s.Gamma_b = pt.Gamma_b;
+  s.Gamma_c = pt.acc.Gamma_c;
+  s.Gamma_bs = pt.Gamma_bs;
+  s.Gamma_cs = pt.Gamma_cs;
+  s.Gamma_b_act = pt.Gamma_b_act;
+  s.Gamma_c_act = pt.Gamma_c_act;
+  s.R_x = 0.0;
+  s.R_y = pt.acc.R_y;
+  s.T = kinetic_energy(m, s.q, s.qd);
+  s.V = potential_energy(m, s.q);
+  s.V_s = spring_energy(ctx.params->springs, pt.phi_b, pt.phi_c);
+  s.W = x[10];
+  s.P_b = pt.Gamma_b_act * pt.dphi_b;
+  s.P_c = pt.Gamma_c_act * pt.dphi_c;
+  s.H_G = angular_momentum_about_com(m, s.q, s.qd);
+  return s;
+}
+
+namespace {
+
+enum class Guard { floor_off, floor_on, thrust_switch, unplanned_takeoff, takeoff, apex, foot_apex,
+                   touchdown, liftoff };
+constexpr int kGuardCount = 9;
+
+const char* guard_event_name(Guard g) {
+  switch (g) {
+    case Guard::floor_off:
+      return "crouch_floor_off";
+    case Guard::floor_on:
+      return "crouch_floor_on";
+    case Guard::thrust_switch:
+      return "thrust_start";
+    case Guard::unplanned_takeoff:
+      return "unplanned_takeoff";
+    case Guard::takeoff:
+      return "takeoff";
+    case Guard::apex:
+      return "apex";
+    case Guard::foot_apex:
+      return "foot_apex";
+    case Guard::touchdown:
+      return "touchdown";
+    case Guard::liftoff:
+      return "liftoff";
+  }
+  return "?";
+}
+
+// The guards watched in a phase. Each fires where its value goes from > 0 to ≤ 0.
+std::vector<Guard> active_guards(const PhaseContext& ctx) {
+  switch (ctx.phase) {
+    case Phase::crouch:
+      return {ctx.floor_active ? Guard::floor_off : Guard::floor_on, Guard::thrust_switch,
+              Guard::unplanned_takeoff};
+    case Phase::thrust:
+      return {Guard::takeoff};
+    case Phase::flight_ascent:
+      return {Guard::apex, Guard::foot_apex, Guard::touchdown};
+    case Phase::flight_descent:
+      return {Guard::foot_apex, Guard::touchdown};
+    case Phase::straighten:
+      if (ctx.params->sim.contact == ContactModel::unilateral) return {Guard::liftoff};
+      return {};
+  }
+  return {};
+}
+
+double guard_value(Guard g, const PhaseContext& ctx, const State& x) {
+  const ControlParams& c = ctx.params->control;
+  switch (g) {
+    case Guard::floor_off:
+    case Guard::floor_on: {
+      const double pd = pd_torque(c, knee_angle(q_of(x)), c.crouch_knee_angle, x[5] - x[6]);
+      return g == Guard::floor_off ? c.crouch_torque_floor - pd : pd - c.crouch_torque_floor;
+    }
+    case Guard::thrust_switch:
+      return -thrust_switch_margin(c, knee_angle(q_of(x)), x[5] - x[6]);
+    case Guard::unplanned_takeoff:
+    case Guard::takeoff:
+    case Guard::liftoff:
+      return solve_point(ctx, x).acc.R_y;
+    case Guard::apex:
+      return centre_of_mass(*ctx.model, q_of(x), qd_of(x)).dy;
+    case Guard::foot_apex:
+      return x[9];
+    case Guard::touchdown:
+      return x[4];
+  }
+  return 1.0;
+}
+
+int energy_group(Phase p) {
+  switch (p) {
+    case Phase::crouch:
+      return 0;
+    case Phase::thrust:
+      return 1;
+    case Phase::flight_ascent:
+    case Phase::flight_descent:
+      return 2;
+    case Phase::straighten:
+      return 3;
+  }
+  return 3;
+}
+
+bool all_finite(const State& x) {
+  return std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); });
+}
+
+// Relative residual of the power balance d(T + V)/dt = Γb φ̇b + Γc φ̇c (numerator and scale).
+// Ḋ comes from central differences of D along q̇, so the check does not use C at all.
+std::pair<double, double> power_residual(const PhaseContext& ctx, const State& x) {
+  const Model& m = *ctx.model;
+  const Point pt = solve_point(ctx, x);
+  const Vec5 q = q_of(x), qd = qd_of(x);
+  const double eps = 1e-6;
+  const Mat5 Ddot = (inertia_matrix(m, q + eps * qd) - inertia_matrix(m, q - eps * qd)) / (2 * eps);
+  const double dT = qd.dot(inertia_matrix(m, q) * pt.acc.qdd) + 0.5 * qd.dot(Ddot * qd);
+  const double dV = m.M * m.g * centre_of_mass(m, q, qd).dy;
+  const double P = pt.Gamma_b * pt.dphi_b + pt.acc.Gamma_c * pt.dphi_c;
+  return {std::abs(dT + dV - P), std::abs(P)};
+}
+
+std::string describe_state(const Sample& s) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "t = %.6f s, phi_b = %.6f rad, y = %.6g m, y_G = %.6f m, R_y = %.6g N",
+                s.t, s.phi_b, s.q[4], s.G.y, s.R_y);
+  return buf;
+}
+
+// The hybrid loop, generic over odeint dense-output steppers.
+template <class Stepper>
+class Runner {
+ public:
+  Runner(const Params& params, Stepper stepper, const SampleSink& sink)
+      : params_(params), model_(make_model(params.biped)), stepper_(std::move(stepper)),
+        sink_(sink) {
+    ctx_ = PhaseContext{&model_, &params_, Phase::crouch, false};
+  }
+
+  Result run() {
+    const SimOptions& o = params_.sim;
+    State x = initial_state();
+    // The limiter is active from the start if the PD asks for less than the floor.
+    const ControlParams& c = params_.control;
+    ctx_.floor_active = pd_torque(c, knee_angle(q_of(x)), c.crouch_knee_angle, 0.0) <
+                        c.crouch_torque_floor;
+    double t = 0.0;
+    const Sample s0 = evaluate(ctx_, t, x);
+    y_G0_ = s0.G.y;
+    sum().R_y_initial = s0.R_y;
+    record_event("start", t, ctx_.phase, ctx_.phase, s0, s0);
+    emit(s0);
+    observe(s0);
+    phase_W0_ = 0.0;
+    restart(x, t);
+
+    try {
+      while (result_.status == Status::ok && !done_) {
+        if (sum().steps >= o.max_steps) {
+          fail(Status::step_limit,
+               "step-count limit (simulation.max_steps) exceeded", current_sample());
+          break;
+        }
+        const auto [t0, t1] = stepper_.do_step(std::ref(system_));
+        ++sum().steps;
+        const State& x1 = stepper_.current_state();
+        if (!all_finite(x1)) {
+          fail(Status::non_finite, "non-finite state after a step", evaluate(ctx_, t0, last_x_));
+          break;
+        }
+        handle_step(t0, t1);
+      }
+    } catch (const std::runtime_error& e) {
+      // odeint gives up when the step size cannot be adjusted (step_adjustment_error).
+      fail(Status::step_limit, std::string("integrator failure: ") + e.what(), current_sample());
+    }
+    finish_summary();
+    return std::move(result_);
+  }
+
+ private:
+  Summary& sum() { return result_.summary; }
+
+  Sample current_sample() { return evaluate(ctx_, last_t_, last_x_); }
+
+  void restart(const State& x, double t) {
+    last_x_ = x;
+    last_t_ = t;
+    guards_ = active_guards(ctx_);
+    for (Guard g : guards_) g0_[static_cast<int>(g)] = guard_value(g, ctx_, x);
+    stepper_.initialize(x, t, restart_dt_);
+  }
+
+  void emit(const Sample& s) {
+    if (sink_) sink_(s);
+    last_row_t_ = s.t;
+  }
+
+  void emit_samples_until(double t_hi, bool inclusive) {
+    if (!sink_) return;
+    const double rate = params_.sim.sample_rate;
+    State xs;
+    for (;;) {
+      const double tk = static_cast<double>(next_sample_) / rate;
+      if (tk > t_hi || (!inclusive && tk >= t_hi)) break;
+      ++next_sample_;
+      if (tk <= last_row_t_) continue;
+      stepper_.calc_state(tk, xs);
+      emit(evaluate(ctx_, tk, xs));
+    }
+  }
+
+  // Summary quantities observed at step ends, events and refined extrema.
+  void observe(const Sample& s) {
+    Summary& m = sum();
+    const double rise = s.G.y - y_G0_;
+    m.max_com_rise = std::isnan(m.max_com_rise) ? rise : std::max(m.max_com_rise, rise);
+    m.min_com_rise = std::isnan(m.min_com_rise) ? rise : std::min(m.min_com_rise, rise);
+    m.max_foot_rise = std::isnan(m.max_foot_rise) ? s.q[4] : std::max(m.max_foot_rise, s.q[4]);
+    m.max_abs_x_G = std::max(m.max_abs_x_G, std::abs(s.G.x));
+    if (phase_contact(s.phase) == Contact::flight) {
+      m.max_flight_H_G = std::max(m.max_flight_H_G, std::abs(s.H_G));
+    } else {
+      observe_R_y(s.phase, s.R_y);
+    }
+  }
+
+  void observe_R_y(Phase phase, double R_y) {
+    Summary& m = sum();
+    auto upd_max = [](double& a, double v) { a = std::isnan(a) ? v : std::max(a, v); };
+    auto upd_min = [](double& a, double v) { a = std::isnan(a) ? v : std::min(a, v); };
+    upd_min(m.R_y_min_support, R_y);
+    if (phase == Phase::straighten) {
+      upd_max(m.R_y_peak_after_touchdown, R_y);
+      upd_min(m.R_y_min_after_touchdown, R_y);
+    } else {
+      upd_max(m.R_y_peak, R_y);
+    }
+  }
+
+  // Inside a support step, looks for an interior extremum of R_y on the dense output.
+  void refine_R_y(double t0, double t1, double R0, double R1) {
+    State xs;
+    auto R_at = [&](double t) {
+      stepper_.calc_state(t, xs);
+      return solve_point(ctx_, xs).acc.R_y;
+    };
+    const double tm = 0.5 * (t0 + t1);
+    const double Rm = R_at(tm);
+    const int bits = 40;
+    if (Rm > std::max(R0, R1)) {
+      auto r = boost::math::tools::brent_find_minima([&](double t) { return -R_at(t); }, t0, t1,
+                                                     bits);
+      observe_R_y(ctx_.phase, -r.second);
+    } else if (Rm < std::min(R0, R1)) {
+      auto r = boost::math::tools::brent_find_minima(R_at, t0, t1, bits);
+      observe_R_y(ctx_.phase, r.second);
+    }
+  }
+
+  void check_invariants(const State& x) {
+    const auto [res, P] = power_residual(ctx_, x);
+    max_power_res_ = std::max(max_power_res_, res);
+    max_power_ = std::max(max_power_, P);
+  }
+
+  void handle_step(double t0, double t1) {
+    const SimOptions& o = params_.sim;
+    const State x1 = stepper_.current_state();
+
+    // Earliest guard that fired inside the step, located on the dense output.
+    std::optional<Guard> fired;
+    double t_fire = std::numeric_limits<double>::infinity();
+    std::array<double, kGuardCount> g1{};
+    State xs;
+    for (Guard g : guards_) {
+      const int gi = static_cast<int>(g);
+      g1[gi] = guard_value(g, ctx_, x1);
+      if (!(g0_[gi] > 0.0 && g1[gi] <= 0.0)) continue;
+      auto f = [&](double t) {
+        stepper_.calc_state(t, xs);
+        return guard_value(g, ctx_, xs);
+      };
+      std::uintmax_t iters = 200;
+      const double tol = o.event_tol;
+      const auto bracket = boost::math::tools::toms748_solve(
+          f, t0, t1, g0_[gi], g1[gi], [tol](double a, double b) { return b - a <= tol; }, iters);
+      // The right end of the bracket: the guard has fired there, so it cannot fire again at once.
+      const double tg = bracket.second;
+      if (tg < t_fire) {
+        t_fire = tg;
+        fired = g;
+      }
+    }
+
+    const bool hits_end = t1 >= o.t_end && !(fired && t_fire <= o.t_end);
+    if (!fired && !hits_end) {
+      emit_samples_until(t1, true);
+      const Sample s1 = evaluate(ctx_, t1, x1);
+      if (ctx_.phase == Phase::thrust || ctx_.phase == Phase::straighten)
+        refine_R_y(t0, t1, last_R_y_, s1.R_y);
+      observe(s1);
+      check_invariants(x1);
+      for (Guard g : guards_) g0_[static_cast<int>(g)] = g1[static_cast<int>(g)];
+      last_R_y_ = s1.R_y;
+      last_x_ = x1;
+      last_t_ = t1;
+      check_validity(s1);
+      return;
+    }
+
+    const double te = hits_end ? o.t_end : t_fire;
+    State xe;
+    stepper_.calc_state(te, xe);
+    emit_samples_until(te, false);
+    const Sample se = evaluate(ctx_, te, xe);
+    observe(se);
+    check_invariants(xe);
+    last_x_ = xe;
+    last_t_ = te;
+    if (hits_end) {
+      end_run(te, se);
+      return;
+    }
+    on_guard(*fired, te, xe, se);
+  }
+
+  void check_validity(const Sample& s) {
+    if (result_.status != Status::ok) return;
+    const double lim = 0.5 * 3.141592653589793;
+    if (std::abs(s.q[0]) >= lim || std::abs(s.q[1]) >= lim || std::abs(s.q[2]) >= lim) {
+      fail(Status::fall, "a link passed the horizontal (|alpha_i| >= pi/2)", s);
+    } else if (s.G.y <= 0.0) {
+      fail(Status::fall, "the centre of mass went below the ground", s);
+    } else if (phase_contact(s.phase) == Contact::flight && s.q[4] < -1e-6 &&
+               s.t - sum().takeoff < 0.05) {
+      fail(Status::ground_penetration,
+           "the leg tips went below the ground right after take-off: the take-off is not "
+           "sustained",
+           s);
+    }
+  }
+
+  void switch_phase(const char* name, double t, Phase to, const Sample& before, State x) {
+    const Phase from = ctx_.phase;
+    sum().W_by_phase[energy_group(from)] += x[10] - phase_W0_;
+    ctx_.phase = to;
+    const Sample after = evaluate(ctx_, t, x);
+    phase_W0_ = x[10];
+    record_event(name, t, from, to, before, after);
+    emit(after);  // the state is continuous here; only the torques jump
+    restart(x, t);
+    last_R_y_ = after.R_y;
+  }
+
+  void on_guard(Guard g, double t, State x, const Sample& s) {
+    Summary& m = sum();
+    const Phase from = ctx_.phase;
+    switch (g) {
+      case Guard::floor_off:
+      case Guard::floor_on: {
+        ctx_.floor_active = (g == Guard::floor_on);
+        const Sample after = evaluate(ctx_, t, x);
+        record_event(guard_event_name(g), t, from, from, s, after);
+        emit(after);
+        restart(x, t);
+        return;
+      }
+      case Guard::thrust_switch:
+        m.thrust_start = t;
+        switch_phase("thrust_start", t, Phase::thrust, s, x);
+        return;
+      case Guard::unplanned_takeoff:
+        fail(Status::unplanned_takeoff,
+             "the ground reaction reached zero during the crouch (raise control.crouch.torque_floor)",
+             s);
+        return;
+      case Guard::takeoff:
+      case Guard::liftoff: {
+        if (g == Guard::takeoff) {
+          m.takeoff = t;
+          m.takeoff_com_velocity = s.G.dy;
+          m.thrust_duration = t - m.thrust_start;
+        }
+        const Phase to = s.G.dy > 0.0 ? Phase::flight_ascent : Phase::flight_descent;
+        switch_phase(guard_event_name(g), t, to, s, x);
+        return;
+      }
+      case Guard::apex:
+        if (std::isnan(m.apex)) m.apex = t;
+        switch_phase("apex", t, Phase::flight_descent, s, x);
+        return;
+      case Guard::foot_apex: {
+        record_event("foot_apex", t, from, from, s, s);
+        emit(s);
+        // A marker only: continue the step from here without changing the dynamics.
+        restart(x, t);
+        return;
+      }
+      case Guard::touchdown: {
+        x[4] = 0.0;  // on the ground exactly
+        const Vec5 q = q_of(x), qd_minus = qd_of(x);
+        const ImpactResult imp = touchdown_impact(model_, q, qd_minus);
+        if (!(imp.I_Ry > 0.0)) {
+          fail(Status::pulling_ground,
+               "the touchdown impulse I_Ry = " + std::to_string(imp.I_Ry) +
+                   " N·s would need a ground that pulls",
+               s);
+          return;
+        }
+        const double W_T =
+            impact_energy(imp.I_Gamma_c, hip_rate(qd_minus), hip_rate(imp.qd_plus));  // (26)
+        for (int i = 0; i < 5; ++i) x[5 + i] = imp.qd_plus[i];
+        sum().W_by_phase[energy_group(from)] += x[10] - phase_W0_;
+        phase_W0_ = x[10];  // the impulsive term is counted apart from the phases
+        x[10] += W_T;
+        m.W_impact += W_T;
+        if (m.touchdowns == 0) {
+          m.touchdown = t;
+          m.flight_duration = t - m.takeoff;
+          m.I_Ry = imp.I_Ry;
+          m.I_Gamma_c = imp.I_Gamma_c;
+          m.impact_dy_minus = qd_minus[4];
+        }
+        ++m.touchdowns;
+        phase_W0_ = x[10];
+        ctx_.phase = Phase::straighten;
+        const Sample after = evaluate(ctx_, t, x);
+        record_event("touchdown", t, from, Phase::straighten, s, after);
+        emit(s);
+        emit(after);
+        observe(after);
+        restart(x, t);
+        last_R_y_ = after.R_y;
+        return;
+      }
+    }
+  }
+
+  void end_run(double t, const Sample& s) {
+    Summary& m = sum();
+    m.end = t;
+    m.W_by_phase[energy_group(ctx_.phase)] += s.W - phase_W0_;
+    record_event("end", t, ctx_.phase, ctx_.phase, s, s);
+    emit(s);
+    done_ = true;
+    switch (ctx_.phase) {
+      case Phase::crouch:
+        fail(Status::crouch_not_converged,
+             "the crouch never met the thrust test (phi_b - phi_b^d)^2 + gamma dphi_b^2 < Delta "
+             "before t_end",
+             s, false);
+        break;
+      case Phase::thrust:
+        fail(Status::no_takeoff, "the ground reaction never reached zero during the thrust "
+             "(control.thrust_torque too small?)", s, false);
+        break;
+      case Phase::flight_ascent:
+      case Phase::flight_descent:
+        fail(Status::no_touchdown, "still in flight at t_end", s, false);
+        break;
+      case Phase::straighten:
+        break;
+    }
+  }
+
+  void fail(Status st, const std::string& why, const Sample& s, bool record = true) {
+    if (result_.status != Status::ok) return;
+    result_.status = st;
+    result_.message = std::string(status_name(st)) + ": " + why + " (" + describe_state(s) + ")";
+    if (record) {
+      record_event(std::string(status_name(st)), s.t, ctx_.phase, ctx_.phase, s, s);
+      emit(s);
+    }
+    done_ = true;
+  }
+
+  void record_event(std::string name, double t, Phase from, Phase to, const Sample& before,
+                    const Sample& after) {
+    result_.events.push_back(Event{std::move(name), t, from, to, before, after});
+  }
+
+  void finish_summary() {
+    Summary& m = sum();
+    m.W_total = last_x_[10];
+    if (std::isfinite(m.W_total) && result_.status == Status::ok) {
+      // Energy by phase plus the impulsive part sum to the total.
+    }
+    m.power_balance_max_rel_residual = max_power_ > 0 ? max_power_res_ / max_power_ : 0.0;
+    m.rhs_evals = rhs_evals_;
+    if (m.touchdowns > 0 && m.R_y_min_after_touchdown < 0.0 &&
+        params_.sim.contact == ContactModel::bilateral) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf,
+                    "R_y < 0 after touchdown (min %.1f N): the feet are held on the ground "
+                    "(landing.contact = bilateral); a real biped would hop again",
+                    m.R_y_min_after_touchdown);
+      result_.warnings.emplace_back(buf);
+    }
+  }
+
+  struct System {
+    Runner* self;
+    void operator()(const State& x, State& dxdt, double /*t*/) {
+      ++self->rhs_evals_;
+      state_derivative(self->ctx_, x, dxdt);
+    }
+  };
+
+  const Params& params_;
+  Model model_;
+  Stepper stepper_;
+  const SampleSink& sink_;
+  PhaseContext ctx_{};
+  System system_{this};
+  Result result_;
+  std::vector<Guard> guards_;
+  std::array<double, kGuardCount> g0_{};
+  State last_x_{};
+  double last_t_ = 0.0;
+  double last_R_y_ = 0.0;
+  double last_row_t_ = -1.0;
+  std::int64_t next_sample_ = 0;
+  std::int64_t rhs_evals_ = 0;
+  double y_G0_ = 0.0;
+  double phase_W0_ = 0.0;
+  double max_power_res_ = 0.0, max_power_ = 0.0;
+  double restart_dt_ = 1e-5;
+  bool done_ = false;
+};
+
+}  // namespace
+
+Result simulate(const Params& params, const SampleSink& sink) {
+  namespace odeint = boost::numeric::odeint;
+  const SimOptions& o = params.sim;
+  switch (o.integrator) {
+    case Integrator::bulirsch_stoer: {
+      using Stepper = odeint::bulirsch_stoer_dense_out<State>;
+      Runner<Stepper> r(params, Stepper(o.atol, o.rtol, 1.0, 1.0, o.max_step), sink);
+      return r.run();
+    }
+    case Integrator::dopri5:
+    default: {
+      auto stepper =
+          odeint::make_dense_output(o.atol, o.rtol, o.max_step, odeint::runge_kutta_dopri5<State>());
+      Runner<decltype(stepper)> r(params, stepper, sink);
+      return r.run();
+    }
+  }
+}
+
+}  // namespace jumpsim

@@ -1,0 +1,148 @@
+// The whole jump as a hybrid system: phases, guards located on dense output, the impact map, and the
+// results (samples streamed to a sink, events and a summary kept).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "controller.hpp"
+#include "model.hpp"
+#include "phases.hpp"
+
+namespace jumpsim {
+
+enum class Integrator { dopri5, bulirsch_stoer };
+enum class ContactModel {
+  bilateral,   // feet stay down after touchdown to t_end; R_y < 0 is reported as a warning
+  unilateral,  // the biped may leave the ground again (a new flight and touchdown)
+};
+
+struct SimOptions {
+  double t_end = 1.8;             // s
+  Integrator integrator = Integrator::dopri5;
+  double rtol = 1.0e-8;           // relative tolerance of the stepper
+  double atol = 1.0e-10;          // absolute tolerance of the stepper
+  double sample_rate = 1000.0;    // rows of the time series per second, Hz
+  double max_step = 0.01;         // largest step, s (guards that cross twice within one step are missed)
+  double event_tol = 1.0e-12;     // width of the bracket that locates an event, s
+  std::int64_t max_steps = 2000000;  // step-count limit (odeint max_step_checker semantics)
+  ContactModel contact = ContactModel::bilateral;
+};
+
+// Everything a run needs: constant for its whole duration.
+struct Params {
+  Biped biped;
+  ControlParams control;
+  SpringParams springs;
+  SimOptions sim;
+};
+
+// odeint state: q (0..4), q̇ (5..9), W (10).
+using State = std::array<double, 11>;
+
+// One row of the time series: the state and everything derived from it.
+struct Sample {
+  double t = 0;                      // s
+  Phase phase = Phase::crouch;
+  Vec5 q = Vec5::Zero();             // α1, α2, α3 (rad), x, y (m)
+  Vec5 qd = Vec5::Zero();            // their rates
+  double phi_b = 0, phi_c = 0;       // knee and hip angles, rad
+  double dphi_b = 0, dphi_c = 0;     // rad/s
+  CentreOfMass G{};                  // m, m/s
+  double com_rise = 0;               // y_G − y_G(0), m
+  double foot_rise = 0;              // y, m
+  double Gamma_b = 0, Gamma_c = 0;   // total joint torques, N·m
+  double Gamma_bs = 0, Gamma_cs = 0; // spring torques (22), N·m
+  double Gamma_b_act = 0, Gamma_c_act = 0;  // actuator torques, N·m
+  double R_x = 0, R_y = 0;           // ground reaction, N
+  double T = 0, V = 0, V_s = 0;      // kinetic, gravitational and spring energy, J
+  double W = 0;                      // energy of the drives (24)+(26), J
+  double P_b = 0, P_c = 0;           // actuator powers Γb_act φ̇b and Γc_act φ̇c, W
+  double H_G = 0;                    // angular momentum about G, kg·m²/s
+};
+
+struct Event {
+  std::string name;  // start, crouch_floor_off, crouch_floor_on, thrust_start, takeoff, apex,
+                     // foot_apex, touchdown, liftoff, end, or the failure's name
+  double t = 0;
+  Phase from = Phase::crouch, to = Phase::crouch;
+  Sample before, after;  // equal except at touchdown (impact) and failures
+};
+
+enum class Status {
+  ok,
+  unplanned_takeoff,     // R_y reached 0 during the crouch
+  crouch_not_converged,  // the crouch → thrust test never held before t_end
+  no_takeoff,            // R_y never reached 0 during the thrust before t_end
+  ground_penetration,    // after take-off the leg tips went below the ground at once
+  no_touchdown,          // still in flight at t_end
+  pulling_ground,        // the touchdown impulse I_Ry would have to pull
+  fall,                  // a link passed the horizontal or the CoM went below the ground
+  non_finite,            // numerical: NaN or Inf in the state
+  step_limit,            // numerical: max_steps exceeded or the step size collapsed
+};
+std::string_view status_name(Status s);
+bool is_numerical_failure(Status s);
+
+struct Summary {
+  // Event times, s (NaN when not reached).
+  double thrust_start = NAN, takeoff = NAN, apex = NAN, touchdown = NAN, end = NAN;
+  // Jump.
+  double max_com_rise = NAN;             // max_t y_G(t) − y_G(0), m (Fig. 5)
+  double min_com_rise = NAN;             // deepest crouch, m
+  double max_foot_rise = NAN;            // m
+  double takeoff_com_velocity = NAN;     // ẏ_G at take-off, m/s
+  double thrust_duration = NAN, flight_duration = NAN;  // s
+  // Ground reaction, N.
+  double R_y_initial = NAN;
+  double R_y_peak = NAN;                 // before take-off (the paper's 2445 N)
+  double R_y_min_support = NAN;          // over every support phase
+  double R_y_peak_after_touchdown = NAN;
+  double R_y_min_after_touchdown = NAN;
+  // Energy, J.
+  double W_total = NAN, W_impact = 0;
+  std::array<double, 4> W_by_phase{0, 0, 0, 0};  // crouch, thrust, flight, straighten
+  // Impact.
+  double I_Ry = NAN, I_Gamma_c = NAN;    // N·s, N·m·s
+  double impact_dy_minus = NAN;          // ẏ just before touchdown, m/s
+  int touchdowns = 0;
+  // Checks of invariants the integration does not impose directly.
+  double max_abs_x_G = 0;                // m
+  double max_flight_H_G = 0;             // kg·m²/s
+  double power_balance_max_rel_residual = 0;
+  // Cost.
+  std::int64_t steps = 0, rhs_evals = 0;
+};
+
+struct Result {
+  Status status = Status::ok;
+  std::string message;                 // human-readable reason, with time and state on failure
+  std::vector<std::string> warnings;
+  std::vector<Event> events;
+  Summary summary;
+};
+
+// Receives the time-series rows in time order (sampled at sample_rate plus one row per event).
+using SampleSink = std::function<void(const Sample&)>;
+
+// Runs the jump from the rest state (18). `sink` may be empty (sweeps keep no time series).
+Result simulate(const Params& params, const SampleSink& sink = {});
+
+// Right-hand side pieces, exposed for tests and benchmarks.
+struct PhaseContext {
+  const Model* model;
+  const Params* params;
+  Phase phase;
+  bool floor_active;  // crouch limiter mode
+};
+// Evaluates the state as a Sample (t left for the caller); sample.qd/qdd-derived fields included.
+Sample evaluate(const PhaseContext& ctx, double t, const State& x);
+// d/dt of the state, as integrated.
+void state_derivative(const PhaseContext& ctx, const State& x, State& dxdt);
+// Rest state (18): α = 0, x = y = 0, q̇ = 0, W = 0.
+State initial_state();
+
+}  // namespace jumpsim
