@@ -42,6 +42,9 @@ add_library(jumpsim_core
   src/phases.cpp
   src/energy.cpp
   src/simulation.cpp
+  src/metrics.cpp
+  src/sweep.cpp
+  src/design_search.cpp
 )
 target_include_directories(jumpsim_core PUBLIC src)
 target_link_libraries(jumpsim_core PUBLIC Eigen3::Eigen Boost::headers PRIVATE jumpsim_warnings)
@@ -52,14 +55,18 @@ add_library(jumpsim_io
   src/csv_writer.cpp
   src/summary_writer.cpp
   src/atomic_file.cpp
+  src/results_csv.cpp
 )
 target_link_libraries(jumpsim_io PUBLIC jumpsim_core yaml-cpp fmt::fmt nlohmann_json::nlohmann_json
   PRIVATE jumpsim_warnings)
 
 # The command-line tool.
-add_executable(jumpsim src/main.cpp src/cli.cpp)
-target_link_libraries(jumpsim PRIVATE jumpsim_io CLI11::CLI11 Threads::Threads jumpsim_warnings)
-target_compile_definitions(jumpsim PRIVATE JUMPSIM_VERSION="${PROJECT_VERSION}")
+add_library(jumpsim_cli STATIC src/cli.cpp src/cli_sweep.cpp)
+target_link_libraries(jumpsim_cli PUBLIC jumpsim_io CLI11::CLI11 Threads::Threads PRIVATE jumpsim_warnings)
+target_compile_definitions(jumpsim_cli PRIVATE JUMPSIM_VERSION="${PROJECT_VERSION}"
+  JUMPSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_executable(jumpsim src/main.cpp)
+target_link_libraries(jumpsim PRIVATE jumpsim_cli jumpsim_warnings)
 
 if(JUMPSIM_BUILD_TESTS)
   enable_testing()
@@ -67,4 +74,7 @@ if(JUMPSIM_BUILD_TESTS)
 endif()
 if(JUMPSIM_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(JUMPSIM_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -109,6 +109,7 @@ Sample evaluate(const PhaseContext& ctx, double t, const State& x) {
   s.dphi_b = pt.dphi_b;
   s.dphi_c = pt.dphi_c;
   s.G = centre_of_mass(m, s.q, s.qd);
+  s.com_rise = s.G.y - (m.K1 + m.K2 + m.K3) / m.M;  // from the upright rest state (18)
   s.foot_rise = s.q[4];
   s.Gamma_b = pt.Gamma_b;
   s.Gamma_c = pt.acc.Gamma_c;

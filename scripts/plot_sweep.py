@@ -1,0 +1,223 @@
+#!/usr/bin/python3
+"""The paper's Figs. 11-13 from the results of a jumpsim parameter sweep.
+
+usage: scripts/plot_sweep.py results.csv [--out FIGDIR] [--format png,svg] [--dpi 100]
+
+results.csv: a header row; first the axis columns named by their config key path
+(control.thrust_torque, springs.k_hip, springs.k_knee, ...), then status, max_com_rise_m,
+energy_total_J, ... Rows whose status is not "ok", or whose needed value is empty, are skipped.
+
+Writes into FIGDIR (default: the CSV's directory/figures), one file per --format:
+  fig11_energy_vs_thrust   W vs control.thrust_torque                  (Fig. 11)
+  fig12_energy_vs_khip     W vs springs.k_hip, one line per springs.k_knee (Fig. 12)
+  fig13_rise_vs_kknee      max CoM rise vs springs.k_knee                (Fig. 13)
+A figure whose x axis column does not vary in the CSV is skipped, and the script says so.
+Values the paper states as numbers are overlaid as markers labelled "paper".
+Bad input: one line on stderr naming the file and the problem, exit status 2.
+"""
+
+import argparse
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+
+import numpy as np  # noqa: E402
+
+import jumpsim_plotlib as jl  # noqa: E402
+from jumpsim_plotlib import InputError, plt  # noqa: E402
+
+PROG = "plot_sweep.py"
+REQUIRED = ["status", "max_com_rise_m", "energy_total_J"]
+THRUST, KHIP, KKNEE = "control.thrust_torque", "springs.k_hip", "springs.k_knee"
+FIGSIZE = (6.4, 4.4)
+
+AXIS_LABELS = {
+    THRUST: r"$\Gamma_b^p$, N·m",
+    KHIP: r"$k_c^s$, N·m/rad",
+    KKNEE: r"$k_b^s$, N·m/rad",
+}
+SHORT = {THRUST: r"$\Gamma_b^p$", KHIP: r"$k_c^s$", KKNEE: r"$k_b^s$"}
+
+# name, x column, y column, y label, title, preferred values of the other axes (the paper's
+# conditions: the slice closest to them is drawn), line-per column (if it varies)
+FIGURES = [
+    ("fig11_energy_vs_thrust", THRUST, "energy_total_J", "W, J",
+     "Fig. 11 Energy consumed in the hip and knee joints vs thrust torque",
+     {KKNEE: 0.0, KHIP: 0.0}, None),
+    ("fig12_energy_vs_khip", KHIP, "energy_total_J", "W, J",
+     "Fig. 12 Energy consumed in the joints vs hip spring, one line per knee spring",
+     {THRUST: 300.0}, KKNEE),
+    ("fig13_rise_vs_kknee", KKNEE, "max_com_rise_m", "max CoM rise, m",
+     "Fig. 13 Maximum rise of the centre of mass vs knee spring",
+     {THRUST: 300.0, KHIP: 61.0}, None),
+]
+
+
+def parse_args(argv):
+    p = argparse.ArgumentParser(prog=PROG, description="Draw the paper's Figs. 11-13 from "
+                                                       "jumpsim sweep results.")
+    p.add_argument("results", metavar="results.csv", help="sweep results CSV")
+    p.add_argument("--out", metavar="FIGDIR", help="output directory (default: next to the "
+                                                   "CSV, in figures/)")
+    p.add_argument("--format", default="png,svg", help="comma-separated: png, svg, pdf "
+                                                       "(default png,svg)")
+    p.add_argument("--dpi", type=float, default=jl.DEFAULT_DPI, help="raster resolution")
+    p.add_argument("--quiet", action="store_true", help="do not list the files written")
+    args = p.parse_args(argv)
+    if not (args.dpi > 0 and math.isfinite(args.dpi)):
+        raise InputError("--dpi", "must be a positive number")
+    args.formats = jl.parse_formats(args.format)
+    return args
+
+
+def read_results(path):
+    table = jl.read_csv_table(path, REQUIRED, string_columns=("status",), allow_empty_fields=True)
+    header = table["__header__"]
+    axes = header[:header.index("status")]
+    if not axes:
+        raise InputError(path, "no axis columns before 'status' (expected e.g. "
+                               "control.thrust_torque, springs.k_hip, springs.k_knee)")
+    for a in axes:
+        if np.all(np.isnan(table[a])):
+            raise InputError(path, f"axis column '{a}' has no numeric values")
+    ok = np.array([s == "ok" for s in table["status"]])
+    return table, axes, ok
+
+
+def varying(table, col, mask):
+    v = table[col][mask]
+    v = v[np.isfinite(v)]
+    return np.unique(v).size > 1
+
+
+def slice_mask(table, axes, mask, prefer, x_col, line_col):
+    """Rows of the slice nearest the paper's conditions; returns (mask, description list, exact)."""
+    desc, exact = [], True
+    for col, target in prefer.items():
+        if col not in axes or col in (x_col, line_col):
+            continue
+        vals = np.unique(table[col][mask & np.isfinite(table[col])])
+        if vals.size == 0:
+            continue
+        pick = vals[np.argmin(np.abs(vals - target))]
+        mask = mask & (table[col] == pick)
+        if vals.size > 1 or pick != target:
+            desc.append(f"{SHORT.get(col, col)} = {pick:g}")
+        if pick != target:
+            exact = False
+    return mask, desc, exact
+
+
+def group_keys(table, axes, mask, x_col, line_col):
+    """Columns (besides x) whose values vary within mask: one line per combination."""
+    cols = [c for c in axes if c != x_col and varying(table, c, mask)]
+    if line_col in cols:
+        cols.remove(line_col)
+        cols.insert(0, line_col)
+    return cols
+
+
+def paper_overlay(ax, name, table, axes, mask, lines):
+    """Markers for the values the paper states as numbers; returns True when any were drawn."""
+    drawn = False
+    mk = dict(marker="*", markersize=11, color="tab:red", linestyle="none", zorder=5)
+    if name == "fig11_energy_vs_thrust":
+        ax.plot([300.0], [635.5], label="paper: W = 635.5 J at 300 N·m", **mk)
+        drawn = True
+    elif name == "fig12_energy_vs_khip":
+        # W(k_b^s = 0, k_c^s = 0) = 635.5 J; optimum k_c^s ~ 61 for every k_b^s.
+        ax.plot([0.0], [635.5], label=r"paper: W = 635.5 J at $k_b^s = k_c^s = 0$", **mk)
+        ax.axvline(61.0, color="tab:red", linestyle=":", linewidth=1.2,
+                   label=r"paper: optimum $k_c^s \approx 61$")
+        drawn = True
+    elif name == "fig13_rise_vs_kknee":
+        ax.plot([0.0], [0.0913], label=r"paper: 0.0913 m at $k_b^s = 0$", **mk)
+        drawn = True
+    return drawn
+
+
+def draw(name, x_col, y_col, ylabel, head, prefer, line_col, table, axes, ok, path):
+    """Draw one figure; returns (figure or None, reason skipped)."""
+    if x_col not in axes:
+        return None, f"no '{x_col}' axis column"
+    usable = ok & np.isfinite(table[x_col]) & np.isfinite(table[y_col])
+    if not usable.any():
+        return None, f"no rows with status ok and a value of {y_col}"
+    if not varying(table, x_col, usable):
+        return None, f"'{x_col}' does not vary"
+    mask, desc, exact = slice_mask(table, axes, usable, prefer, x_col, line_col)
+    keys = group_keys(table, axes, mask, x_col, line_col)
+    fig = plt.figure(figsize=FIGSIZE)
+    ax = fig.add_subplot(111)
+    combos = sorted({tuple(table[k][i] for k in keys) for i in np.flatnonzero(mask)})
+    styles = ["o-", "s-", "^-", "v-", "D-", "x-", "+-", "<-", ">-"]
+    lines = []
+    for n, combo in enumerate(combos):
+        m = mask.copy()
+        for k, v in zip(keys, combo):
+            m &= table[k] == v
+        x, y = table[x_col][m], table[y_col][m]
+        order = np.argsort(x)
+        label = ", ".join(f"{SHORT.get(k, k)} = {v:g}" for k, v in zip(keys, combo)) or "jumpsim"
+        color = "k" if len(combos) == 1 else None
+        (ln,) = ax.plot(x[order], y[order], styles[n % len(styles)], markersize=4, color=color,
+                        label=label if len(combos) > 1 else "jumpsim")
+        lines.append(ln)
+        if name == "fig12_energy_vs_khip" and y.size > 2:
+            i = int(np.argmin(y))
+            ax.plot([x[i]], [y[i]], "o", markersize=8, markerfacecolor="none",
+                    color=ln.get_color(), zorder=4)
+    on_paper_slice = exact and not any(k for k in keys if k not in (line_col,))
+    if on_paper_slice:
+        paper_overlay(ax, name, table, axes, mask, lines)
+    ax.set_xlabel(AXIS_LABELS.get(x_col, x_col))
+    ax.set_ylabel(ylabel)
+    ax.legend(loc="best", fontsize=8)
+    sub = "; ".join(desc)
+    notes = []
+    if name == "fig12_energy_vs_khip":
+        notes.append("open circles: minimum of each line")
+    if not on_paper_slice:
+        notes.append("paper markers omitted: not the paper's conditions")
+    skipped = int(np.count_nonzero(~ok))
+    if skipped:
+        notes.append(f"{skipped} row(s) with status != ok skipped")
+    text = head
+    if sub:
+        text += f"\n({sub})"
+    if notes:
+        text += "\n" + "; ".join(notes)
+    fig.suptitle(text, fontsize=9)
+    fig.tight_layout()
+    return fig, None
+
+
+def main(argv=None):
+    args = parse_args(argv)
+    table, axes, ok = read_results(args.results)
+    figdir = args.out or os.path.join(os.path.dirname(os.path.abspath(args.results)), "figures")
+    jl.ensure_dir(figdir)
+    jl.paper_style()
+    written, skipped = [], []
+    for name, x_col, y_col, ylabel, head, prefer, line_col in FIGURES:
+        fig, why = draw(name, x_col, y_col, ylabel, head, prefer, line_col, table, axes, ok,
+                        args.results)
+        if fig is None:
+            skipped.append(f"{name} ({why})")
+            continue
+        written += jl.save_figure(fig, figdir, name, args.formats, args.dpi)
+    if not args.quiet:
+        for p in written:
+            print(p)
+    for s in skipped:
+        print(f"{PROG}: skipped {s}", file=sys.stderr)
+    if not written:
+        print(f"{PROG}: nothing to draw from {args.results}: none of {THRUST}, {KHIP}, {KKNEE} "
+              "varies over rows with status ok", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(jl.run_main(PROG, main))

@@ -1,0 +1,94 @@
+#include "atomic_file.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <fmt/format.h>
+
+namespace jumpsim {
+
+namespace {
+
+// Temporary paths that a signal handler may have to remove. Fixed storage: the handler must not
+// allocate. This registry is the one piece of process-wide state, and only the CLI boundary uses it.
+constexpr int kSlots = 64;
+constexpr std::size_t kPathMax = 4096;
+char g_paths[kSlots][kPathMax];
+std::atomic<bool> g_used[kSlots];
+
+int claim_slot(const std::string& path) {
+  if (path.size() + 1 > kPathMax) return -1;
+  for (int i = 0; i < kSlots; ++i) {
+    bool expected = false;
+    if (g_used[i].compare_exchange_strong(expected, true)) {
+      std::memcpy(g_paths[i], path.c_str(), path.size() + 1);
+      return i;
+    }
+  }
+  return -1;
+}
+
+void release_slot(int i) {
+  if (i >= 0) g_used[i].store(false);
+}
+
+std::string errno_text() { return std::strerror(errno); }
+
+}  // namespace
+
+void remove_pending_temp_files() noexcept {
+  for (int i = 0; i < kSlots; ++i)
+    if (g_used[i].load()) ::unlink(g_paths[i]);
+}
+
+AtomicFile::AtomicFile(std::filesystem::path target) : target_(std::move(target)) {
+  temp_ = target_;
+  temp_.replace_filename(fmt::format(".{}.tmp-{}", target_.filename().string(), ::getpid()));
+  slot_ = claim_slot(temp_.string());
+  f_ = std::fopen(temp_.c_str(), "wb");
+  if (!f_) {
+    release_slot(slot_);
+    throw IoError(fmt::format("cannot create {}: {}", temp_.string(), errno_text()));
+  }
+}
+
+AtomicFile::~AtomicFile() {
+  if (f_) std::fclose(f_);
+  if (!committed_) {
+    std::error_code ec;
+    std::filesystem::remove(temp_, ec);
+  }
+  release_slot(slot_);
+}
+
+void AtomicFile::write(std::string_view bytes) {
+  if (bytes.empty()) return;
+  if (std::fwrite(bytes.data(), 1, bytes.size(), f_) != bytes.size())
+    throw IoError(fmt::format("cannot write {}: {}", temp_.string(), errno_text()));
+}
+
+void AtomicFile::commit() {
+  if (std::fflush(f_) != 0 || ::fsync(::fileno(f_)) != 0)
+    throw IoError(fmt::format("cannot write {}: {}", temp_.string(), errno_text()));
+  const int rc = std::fclose(f_);
+  f_ = nullptr;
+  if (rc != 0) throw IoError(fmt::format("cannot write {}: {}", temp_.string(), errno_text()));
+  if (std::rename(temp_.c_str(), target_.c_str()) != 0)
+    throw IoError(fmt::format("cannot replace {}: {}", target_.string(), errno_text()));
+  committed_ = true;
+}
+
+void ensure_output_dir(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw IoError(fmt::format("cannot create output directory {}: {}", dir.string(), ec.message()));
+  if (!std::filesystem::is_directory(dir))
+    throw IoError(fmt::format("output path {} is not a directory", dir.string()));
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw IoError(fmt::format("output directory {} is not writable", dir.string()));
+}
+
+}  // namespace jumpsim

@@ -1,0 +1,43 @@
+// Output files that appear whole or not at all: written to a temporary file in the same directory,
+// flushed to disk, then renamed over the target. A failed or interrupted run leaves the old file.
+#pragma once
+
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace jumpsim {
+
+class IoError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class AtomicFile {
+ public:
+  explicit AtomicFile(std::filesystem::path target);  // throws IoError
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+  ~AtomicFile();  // removes the temporary file unless committed
+
+  void write(std::string_view bytes);  // throws IoError (e.g. disk full)
+  void commit();                       // flush, fsync, rename; throws IoError
+
+  const std::filesystem::path& target() const { return target_; }
+
+ private:
+  std::filesystem::path target_, temp_;
+  std::FILE* f_ = nullptr;
+  int slot_ = -1;
+  bool committed_ = false;
+};
+
+// Removes every uncommitted temporary file; async-signal-safe (for SIGINT/SIGTERM handlers).
+void remove_pending_temp_files() noexcept;
+
+// Creates `dir` (and parents) if needed and checks that it is a writable directory.
+void ensure_output_dir(const std::filesystem::path& dir);
+
+}  // namespace jumpsim

@@ -1,0 +1,177 @@
+#include "cli.hpp"
+
+#include <CLI/CLI.hpp>
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <fmt/format.h>
+#include <iostream>
+
+#include "atomic_file.hpp"
+#include "config.hpp"
+#include "csv_writer.hpp"
+#include "summary_writer.hpp"
+
+#ifndef JUMPSIM_VERSION
+#define JUMPSIM_VERSION "unknown"
+#endif
+#ifndef JUMPSIM_SOURCE_DIR
+#define JUMPSIM_SOURCE_DIR "."
+#endif
+
+namespace jumpsim {
+
+namespace {
+
+extern "C" void on_signal(int sig) {
+  // Leave no temporary file behind; the previous outputs were never touched.
+  remove_pending_temp_files();
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+
+void install_signal_handlers() {
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+}
+
+int exit_code_for(Status s) {
+  if (s == Status::ok) return kExitOk;
+  return is_numerical_failure(s) ? kExitNumerical : kExitPhysical;
+}
+
+struct RunOptions {
+  std::string config;
+  std::string out;
+  std::vector<std::string> sets;
+  bool quiet = false;
+  bool no_timeseries = false;
+  bool plot = false;
+};
+
+int do_run(const RunOptions& o) {
+  const Params p = load_config_file(o.config, o.sets);
+  const std::filesystem::path dir =
+      o.out.empty() ? std::filesystem::path("out") / std::filesystem::path(o.config).stem()
+                    : std::filesystem::path(o.out);
+  ensure_output_dir(dir);
+
+  std::optional<AtomicFile> ts;
+  fmt::memory_buffer buf;
+  SampleSink sink;
+  if (!o.no_timeseries) {
+    ts.emplace(dir / "timeseries.csv");
+    const std::string h = timeseries_header();
+    buf.append(h.data(), h.data() + h.size());
+    sink = [&](const Sample& s) {
+      append_timeseries_row(buf, s);
+      if (buf.size() > (1u << 20)) {
+        ts->write(std::string_view(buf.data(), buf.size()));
+        buf.clear();
+      }
+    };
+  }
+  const Result r = simulate(p, sink);
+
+  AtomicFile ev(dir / "events.csv");
+  ev.write(events_csv(r.events));
+  AtomicFile sj(dir / "summary.json");
+  sj.write(summary_json_text(r, p));
+  if (ts) {
+    ts->write(std::string_view(buf.data(), buf.size()));
+    ts->commit();
+  }
+  ev.commit();
+  sj.commit();  // last: a summary.json always describes the files beside it
+
+  if (!o.quiet) {
+    std::cout << human_summary(r);
+    std::cout << fmt::format("outputs           {}/{{timeseries.csv, events.csv, summary.json}}\n",
+                             dir.string());
+  }
+  if (r.status != Status::ok) std::cerr << "jumpsim: simulation failed: " << r.message << "\n";
+  if (o.plot) {
+    const std::string cmd = fmt::format("/usr/bin/python3 '{}/scripts/plot_run.py' '{}'",
+                                        JUMPSIM_SOURCE_DIR, dir.string());
+    if (std::system(cmd.c_str()) != 0) std::cerr << "jumpsim: plotting failed: " << cmd << "\n";
+  }
+  return exit_code_for(r.status);
+}
+
+}  // namespace
+
+int guarded(const std::string& command, const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const ConfigError& e) {
+    std::cerr << "jumpsim " << command << ": configuration error: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const IoError& e) {
+    std::cerr << "jumpsim " << command << ": I/O error: " << e.what() << "\n";
+    return kExitIo;
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::cerr << "jumpsim " << command << ": I/O error: " << e.what() << "\n";
+    return kExitIo;
+  } catch (const std::exception& e) {
+    std::cerr << "jumpsim " << command << ": internal error: " << e.what() << "\n";
+    return kExitInternal;
+  }
+}
+
+void add_run_command(CLI::App& app, int& exit_code) {
+  auto opts = std::make_shared<RunOptions>();
+  CLI::App* run = app.add_subcommand("run", "Simulate one jump and write its time series, events "
+                                            "and summary");
+  run->add_option("config", opts->config, "YAML configuration (SI units)")->required();
+  run->add_option("--out,-o", opts->out, "output directory [out/<config stem>]");
+  run->add_option("--set,-s", opts->sets,
+                  "override a configuration key, e.g. --set control.thrust_torque=600 "
+                  "(repeatable)")
+      ->type_name("KEY=VALUE");
+  run->add_flag("--quiet,-q", opts->quiet, "print nothing but errors");
+  run->add_flag("--no-timeseries", opts->no_timeseries, "skip timeseries.csv (events and summary only)");
+  run->add_flag("--plot", opts->plot, "draw the figures (scripts/plot_run.py) after the run");
+  run->callback([opts, &exit_code] { exit_code = guarded("run", [&] { return do_run(*opts); }); });
+}
+
+void add_keys_command(CLI::App& app, int& exit_code) {
+  auto markdown = std::make_shared<bool>(false);
+  CLI::App* keys = app.add_subcommand("keys", "List every configuration key with its unit, "
+                                              "default and valid range");
+  keys->add_flag("--markdown", *markdown, "as a Markdown table (the README's reference)");
+  keys->callback([markdown, &exit_code] {
+    const Params defaults;
+    if (*markdown) {
+      std::cout << "| key | unit | default | valid range | meaning |\n|---|---|---|---|---|\n";
+      for (const KeySpec& k : config_schema())
+        std::cout << fmt::format("| `{}` | {} | `{}` | {} | {} |\n", k.path,
+                                 k.unit.empty() ? "—" : k.unit, get_value(defaults, k.path),
+                                 k.range, k.meaning);
+    } else {
+      for (const KeySpec& k : config_schema())
+        std::cout << fmt::format("{:32} {:>22} {:10} {}\n", k.path, get_value(defaults, k.path),
+                                 k.unit, k.range);
+    }
+    exit_code = kExitOk;
+  });
+}
+
+int run_cli(int argc, char** argv) {
+  install_signal_handlers();
+  CLI::App app{"jumpsim: vertical jump of a planar biped (Aoustin & Formalskii)"};
+  app.set_version_flag("--version", std::string("jumpsim ") + JUMPSIM_VERSION);
+  app.require_subcommand(1);
+  int exit_code = kExitOk;
+  add_run_command(app, exit_code);
+  add_keys_command(app, exit_code);
+  add_sweep_commands(app, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? kExitOk : kExitUsage;
+  }
+  return exit_code;
+}
+
+}  // namespace jumpsim

@@ -1,0 +1,35 @@
+// The command line: parses arguments, calls the library, and is the one place that catches and
+// maps errors to exit codes.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace CLI {
+class App;
+}
+
+namespace jumpsim {
+
+// Exit codes (README "Exit codes").
+enum ExitCode : int {
+  kExitOk = 0,
+  kExitInternal = 1,  // a bug: an exception nobody expected
+  kExitUsage = 2,     // bad command line or configuration
+  kExitPhysical = 3,  // the simulation failed physically (no take-off, fall, ...)
+  kExitNumerical = 4, // the integration failed (non-finite state, step limit)
+  kExitIo = 5,        // an output could not be written
+};
+
+int run_cli(int argc, char** argv);
+
+// Subcommands live in their own files; each adds itself to the app and sets `exit_code` when run.
+void add_run_command(CLI::App& app, int& exit_code);
+void add_keys_command(CLI::App& app, int& exit_code);
+void add_sweep_commands(CLI::App& app, int& exit_code);  // sweep, merge, solve, optimize
+
+// Runs `body` and maps library exceptions to exit codes, printing one line on stderr.
+int guarded(const std::string& command, const std::function<int()>& body);
+
+}  // namespace jumpsim

@@ -1,0 +1,69 @@
+// Configuration: YAML (SI units) → Params, validated where it enters. One schema table drives the
+// defaults, the checks, `--set` overrides, sweeps over any numeric key and the README's reference.
+#pragma once
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "simulation.hpp"
+
+namespace jumpsim {
+
+// A bad configuration: names where (file, line:column when known), the key path and the value.
+class ConfigError : public std::runtime_error {
+ public:
+  ConfigError(std::string source, std::string key, std::string value, std::string expected,
+              int line = -1, int column = -1);
+  const std::string& source() const { return source_; }
+  const std::string& key() const { return key_; }
+  const std::string& value() const { return value_; }
+  int line() const { return line_; }  // 1-based, −1 when unknown
+
+ private:
+  std::string source_, key_, value_;
+  int line_;
+};
+
+enum class KeyKind { number, integer, choice };
+
+// One key of the schema.
+struct KeySpec {
+  std::string path;                  // e.g. "control.thrust_torque"
+  KeyKind kind;
+  std::string unit;                  // SI unit, "" when dimensionless
+  std::string meaning;
+  std::string range;                 // human-readable valid range
+  std::vector<std::string> choices;  // KeyKind::choice only
+};
+
+// The whole schema, in the order of configs/paper.yaml.
+const std::vector<KeySpec>& config_schema();
+const KeySpec* find_key(std::string_view path);
+
+// Loads a YAML file (defaults for absent keys), then applies `overrides` ("key.path=value", as
+// given to --set). Throws ConfigError.
+Params load_config_file(const std::string& path, const std::vector<std::string>& overrides = {});
+Params load_config_string(const std::string& yaml, const std::string& source_name,
+                          const std::vector<std::string>& overrides = {});
+
+// Sets one key from its textual value, with the same checks as the file. `origin` names the source
+// in messages (e.g. "--set"). Cross-key checks run in validate().
+void set_value(Params& p, std::string_view path, std::string_view value, const std::string& origin);
+// The current value of a key, as text (numbers in shortest round-trip form).
+std::string get_value(const Params& p, std::string_view path);
+// Numeric value of a number/integer key; nullopt for unknown or choice keys.
+std::optional<double> get_number(const Params& p, std::string_view path);
+
+// Cross-key checks (e.g. s_i < l_i). Throws ConfigError naming `source`.
+void validate(const Params& p, const std::string& source);
+
+// The closest known key to a misspelt one, if any is close enough for "did you mean".
+std::optional<std::string> suggest_key(std::string_view wrong);
+
+// Strict number parsing for config values: decimal only, finite, whole string.
+std::optional<double> parse_number(std::string_view text);
+
+}  // namespace jumpsim

@@ -1,0 +1,1 @@
+// Placeholder: written by the sweep/design-search work (issue 3).

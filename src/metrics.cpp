@@ -1,0 +1,45 @@
+#include "metrics.hpp"
+
+namespace jumpsim {
+
+const std::vector<Metric>& metrics() {
+  static const std::vector<Metric> m = {
+      {"max_com_rise_m", "max over the run of y_G(t) - y_G(0)",
+       [](const Result& r) { return r.summary.max_com_rise; }},
+      {"max_foot_rise_m", "max height of the leg tips",
+       [](const Result& r) { return r.summary.max_foot_rise; }},
+      {"energy_total_J", "W at the end, (24) + (26)",
+       [](const Result& r) { return r.summary.W_total; }},
+      {"energy_impact_J", "impulsive hip term (26)",
+       [](const Result& r) { return r.summary.W_impact; }},
+      {"thrust_start_s", "time of the crouch -> thrust switch",
+       [](const Result& r) { return r.summary.thrust_start; }},
+      {"takeoff_s", "time of take-off", [](const Result& r) { return r.summary.takeoff; }},
+      {"apex_s", "time of the CoM apex", [](const Result& r) { return r.summary.apex; }},
+      {"touchdown_s", "time of touchdown", [](const Result& r) { return r.summary.touchdown; }},
+      {"thrust_duration_s", "take-off minus thrust start",
+       [](const Result& r) { return r.summary.thrust_duration; }},
+      {"flight_duration_s", "touchdown minus take-off",
+       [](const Result& r) { return r.summary.flight_duration; }},
+      {"takeoff_com_velocity_mps", "dy_G at take-off",
+       [](const Result& r) { return r.summary.takeoff_com_velocity; }},
+      {"peak_R_y_N", "peak vertical ground reaction before take-off",
+       [](const Result& r) { return r.summary.R_y_peak; }},
+      {"min_R_y_after_touchdown_N", "minimum R_y after touchdown (< 0: would hop again)",
+       [](const Result& r) { return r.summary.R_y_min_after_touchdown; }},
+      {"I_Ry_Ns", "vertical impulse at touchdown", [](const Result& r) { return r.summary.I_Ry; }},
+      {"I_Gamma_c_Nms", "impulsive hip torque at touchdown",
+       [](const Result& r) { return r.summary.I_Gamma_c; }},
+      {"rhs_evals", "right-hand-side evaluations",
+       [](const Result& r) { return static_cast<double>(r.summary.rhs_evals); }},
+  };
+  return m;
+}
+
+const Metric* find_metric(std::string_view name) {
+  for (const Metric& m : metrics())
+    if (m.name == name) return &m;
+  return nullptr;
+}
+
+}  // namespace jumpsim

@@ -1,0 +1,106 @@
+#include "summary_writer.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+
+#include "config.hpp"
+
+namespace jumpsim {
+
+namespace {
+
+using json = nlohmann::ordered_json;
+
+// NaN (a quantity never reached) is written as null.
+json num(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+}  // namespace
+
+json config_json(const Params& p) {
+  json root = json::object();
+  for (const KeySpec& k : config_schema()) {
+    json* node = &root;
+    std::size_t start = 0;
+    for (;;) {
+      const auto dot = k.path.find('.', start);
+      const std::string part = k.path.substr(start, dot == std::string::npos ? std::string::npos
+                                                                             : dot - start);
+      if (dot == std::string::npos) {
+        if (k.kind == KeyKind::choice) {
+          (*node)[part] = get_value(p, k.path);
+        } else if (k.kind == KeyKind::integer) {
+          (*node)[part] = p.sim.max_steps;
+        } else {
+          (*node)[part] = *get_number(p, k.path);
+        }
+        break;
+      }
+      node = &(*node)[part];
+      start = dot + 1;
+    }
+  }
+  return root;
+}
+
+json summary_json(const Result& r, const Params& p) {
+  const Summary& s = r.summary;
+  json j;
+  j["status"] = std::string(status_name(r.status));
+  j["message"] = r.message;
+  j["warnings"] = r.warnings;
+  j["events"] = {{"thrust_start_s", num(s.thrust_start)}, {"takeoff_s", num(s.takeoff)},
+                 {"apex_s", num(s.apex)},                 {"touchdown_s", num(s.touchdown)},
+                 {"end_s", num(s.end)}};
+  j["jump"] = {{"max_com_rise_m", num(s.max_com_rise)},
+               {"min_com_rise_m", num(s.min_com_rise)},
+               {"max_foot_rise_m", num(s.max_foot_rise)},
+               {"takeoff_com_velocity_mps", num(s.takeoff_com_velocity)},
+               {"thrust_duration_s", num(s.thrust_duration)},
+               {"flight_duration_s", num(s.flight_duration)},
+               {"touchdowns", s.touchdowns}};
+  j["ground_reaction"] = {{"initial_N", num(s.R_y_initial)},
+                          {"peak_N", num(s.R_y_peak)},
+                          {"min_support_N", num(s.R_y_min_support)},
+                          {"peak_after_touchdown_N", num(s.R_y_peak_after_touchdown)},
+                          {"min_after_touchdown_N", num(s.R_y_min_after_touchdown)}};
+  j["energy"] = {{"total_J", num(s.W_total)},
+                 {"impact_J", num(s.W_impact)},
+                 {"by_phase_J",
+                  {{"crouch", num(s.W_by_phase[0])},
+                   {"thrust", num(s.W_by_phase[1])},
+                   {"flight", num(s.W_by_phase[2])},
+                   {"straighten", num(s.W_by_phase[3])}}}};
+  j["impact"] = {{"I_Ry_Ns", num(s.I_Ry)},
+                 {"I_Gamma_c_Nms", num(s.I_Gamma_c)},
+                 {"dy_before_mps", num(s.impact_dy_minus)}};
+  j["checks"] = {{"max_abs_x_G_m", num(s.max_abs_x_G)},
+                 {"max_flight_angular_momentum_kgm2ps", num(s.max_flight_H_G)},
+                 {"power_balance_max_rel_residual", num(s.power_balance_max_rel_residual)}};
+  j["cost"] = {{"steps", s.steps}, {"rhs_evals", s.rhs_evals}};
+  j["config"] = config_json(p);
+  return j;
+}
+
+std::string summary_json_text(const Result& r, const Params& p) {
+  return summary_json(r, p).dump(2) + "\n";
+}
+
+std::string human_summary(const Result& r) {
+  const Summary& s = r.summary;
+  auto t = [](double v) { return std::isfinite(v) ? fmt::format("{:.4f} s", v) : std::string("—"); };
+  std::string out;
+  out += fmt::format("status            {}\n", status_name(r.status));
+  if (!r.message.empty()) out += fmt::format("reason            {}\n", r.message);
+  out += fmt::format("thrust start      {}\n", t(s.thrust_start));
+  out += fmt::format("take-off          {}\n", t(s.takeoff));
+  out += fmt::format("apex              {}\n", t(s.apex));
+  out += fmt::format("touchdown         {}\n", t(s.touchdown));
+  out += fmt::format("max CoM rise      {:.4f} m\n", s.max_com_rise);
+  out += fmt::format("take-off velocity {:.3f} m/s\n", s.takeoff_com_velocity);
+  out += fmt::format("peak R_y          {:.1f} N (before take-off)\n", s.R_y_peak);
+  out += fmt::format("energy W          {:.2f} J (impact {:.2f} J)\n", s.W_total, s.W_impact);
+  for (const std::string& w : r.warnings) out += fmt::format("warning: {}\n", w);
+  return out;
+}
+
+}  // namespace jumpsim
