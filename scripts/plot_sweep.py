@@ -92,9 +92,20 @@ def varying(table, col, mask):
     return np.unique(v).size > 1
 
 
+# The axes whose value must equal the paper's for the paper markers to be comparable
+# (the hip spring does not change the motion, so it does not matter for the rise).
+MARKER_CONDITIONS = {
+    "fig11_energy_vs_thrust": (KKNEE, KHIP),
+    "fig12_energy_vs_khip": (THRUST,),
+    "fig13_rise_vs_kknee": (THRUST,),
+}
+
+
 def slice_mask(table, axes, mask, prefer, x_col, line_col):
-    """Rows of the slice nearest the paper's conditions; returns (mask, description list, exact)."""
-    desc, exact = [], True
+    """Rows of the slice nearest the paper's conditions.
+
+    Returns (mask, description list, columns where the slice is not the paper's value)."""
+    desc, inexact = [], []
     for col, target in prefer.items():
         if col not in axes or col in (x_col, line_col):
             continue
@@ -106,8 +117,8 @@ def slice_mask(table, axes, mask, prefer, x_col, line_col):
         if vals.size > 1 or pick != target:
             desc.append(f"{SHORT.get(col, col)} = {pick:g}")
         if pick != target:
-            exact = False
-    return mask, desc, exact
+            inexact.append(col)
+    return mask, desc, inexact
 
 
 def group_keys(table, axes, mask, x_col, line_col):
@@ -147,7 +158,7 @@ def draw(name, x_col, y_col, ylabel, head, prefer, line_col, table, axes, ok, pa
         return None, f"no rows with status ok and a value of {y_col}"
     if not varying(table, x_col, usable):
         return None, f"'{x_col}' does not vary"
-    mask, desc, exact = slice_mask(table, axes, usable, prefer, x_col, line_col)
+    mask, desc, inexact = slice_mask(table, axes, usable, prefer, x_col, line_col)
     keys = group_keys(table, axes, mask, x_col, line_col)
     fig = plt.figure(figsize=FIGSIZE)
     ax = fig.add_subplot(111)
@@ -169,7 +180,8 @@ def draw(name, x_col, y_col, ylabel, head, prefer, line_col, table, axes, ok, pa
             i = int(np.argmin(y))
             ax.plot([x[i]], [y[i]], "o", markersize=8, markerfacecolor="none",
                     color=ln.get_color(), zorder=4)
-    on_paper_slice = exact and not any(k for k in keys if k not in (line_col,))
+    on_paper_slice = not any(c in MARKER_CONDITIONS[name] for c in inexact) and \
+        not any(k != line_col for k in keys)
     if on_paper_slice:
         paper_overlay(ax, name, table, axes, mask, lines)
     ax.set_xlabel(AXIS_LABELS.get(x_col, x_col))
