@@ -344,7 +344,8 @@ class Runner {
     Summary& m = sum();
     auto upd_max = [](double& a, double v) { a = std::isnan(a) ? v : std::max(a, v); };
     auto upd_min = [](double& a, double v) { a = std::isnan(a) ? v : std::min(a, v); };
-    upd_min(m.R_y_min_support, R_y);
+    // The thrust ends by design at R_y = 0, so only the crouch and straightening count here.
+    if (phase != Phase::thrust) upd_min(m.R_y_min_support, R_y);
     if (phase == Phase::straighten) {
       upd_max(m.R_y_peak_after_touchdown, R_y);
       upd_min(m.R_y_min_after_touchdown, R_y);
@@ -598,9 +599,6 @@ class Runner {
   void finish_summary() {
     Summary& m = sum();
     m.W_total = last_x_[10];
-    if (std::isfinite(m.W_total) && result_.status == Status::ok) {
-      // Energy by phase plus the impulsive part sum to the total.
-    }
     m.power_balance_max_rel_residual = max_power_ > 0 ? max_power_res_ / max_power_ : 0.0;
     m.rhs_evals = rhs_evals_;
     if (m.touchdowns > 0 && m.R_y_min_after_touchdown < 0.0 &&
