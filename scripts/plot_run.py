@@ -187,7 +187,7 @@ def fig5_rise(run):
     time_axes(ax, run)
     ax.legend(loc="upper left")
     mx = run.summary.get("jump", {}).get("max_com_rise_m")
-    note = f"; max CoM rise {mx:.4f} m" if _num(mx) is not None else ""
+    note = f"\nmax CoM rise {mx:.4f} m" if _num(mx) is not None else ""
     title(fig, "Fig. 5 Rise of the centre of mass (solid) and of the leg tips (dashed)" + note, run)
     fig.tight_layout()
     return fig
@@ -523,7 +523,7 @@ HTML_TEMPLATE = """<!DOCTYPE html>
   <option value="2">2×</option></select></label>
  <label><input id="loop" type="checkbox" checked> loop</label>
 </div>
-<svg id="stage" xmlns="http://www.w3.org/2000/svg" width="__W__" height="__H__" viewBox="__VIEWBOX__">
+<svg id="stage" width="__W__" height="__H__" viewBox="__VIEWBOX__">
  <g transform="scale(1,-1)">
   <rect x="__X0__" y="__GY0__" width="__XW__" height="__GH__" fill="#ddd"/>
   <line x1="__X0__" y1="0" x2="__X1__" y2="0" stroke="#555" stroke-width="0.006"/>
@@ -539,7 +539,7 @@ HTML_TEMPLATE = """<!DOCTYPE html>
   <circle id="com" r="0.025" fill="#d22"/>
  </g>
 </svg>
-<svg id="plot" xmlns="http://www.w3.org/2000/svg" width="__PW__" height="120" viewBox="0 0 __PW__ 120">
+<svg id="plot" width="__PW__" height="120" viewBox="0 0 __PW__ 120">
  <polyline id="curve" fill="none" stroke="#000" stroke-width="1.2" points=""/>
  <line id="cursor" x1="0" y1="0" x2="0" y2="120" stroke="#c33" stroke-width="1"/>
  <text x="4" y="12" font-size="11">CoM rise (solid), leg tips (grey) vs time; dashed: thrust, take-off, touchdown</text>
@@ -573,7 +573,7 @@ const py = (v) => PH - 4 - (v - rmin) / ((rmax - rmin) || 1) * (PH - PAD - 8);
   $("curve2").setAttribute("points", q.join(" "));
   const svg = $("plot");
   for (const te of D.phase_events) {
-    const l = document.createElementNS("http://www.w3.org/2000/svg", "line");
+    const l = document.createElementNS(svg.namespaceURI, "line");
     l.setAttribute("x1", px(te)); l.setAttribute("x2", px(te));
     l.setAttribute("y1", PAD); l.setAttribute("y2", PH);
     l.setAttribute("stroke", "#666"); l.setAttribute("stroke-dasharray", "4 3");
