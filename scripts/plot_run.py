@@ -46,7 +46,7 @@ ANIMATIONS = ("gif", "html", "mp4")
 GIF_SIZE_IN = (4.0, 4.8)
 GIF_DPI = 80
 TORQUE_CLIP_NM = 1500.0
-PHASE_EVENTS = ("thrust_start", "takeoff", "touchdown")
+PHASE_EVENTS = ("thrust_start", "takeoff", "touchdown", "liftoff")  # liftoff: a hop after landing
 PHASE_LABELS = {
     "crouch": "crouch", "thrust": "thrust", "flight_ascent": "flight (ascent)",
     "flight_descent": "flight (descent)", "straighten": "straighten up",
@@ -145,6 +145,8 @@ def phase_lines(ax, run):
     for name in PHASE_EVENTS:
         for t in jl.event_times(run.events, name):  # several touchdowns if the biped hops again
             ax.axvline(t, color="0.35", linestyle="--", linewidth=0.9, zorder=0)
+    for e in jl.failure_events(run.events):  # where a failed run stopped
+        ax.axvline(e["t_s"], color="tab:red", linestyle=":", linewidth=1.2, zorder=0)
 
 
 def time_axes(ax, run):
@@ -361,7 +363,7 @@ def stick_moments(run):
     if ev["apex"] is not None and ev["touchdown"] is not None:
         add("e) touchdown\npreparation", 0.5 * (ev["apex"] + ev["touchdown"]))
     add("f) touchdown", ev["touchdown"])
-    out.append(("g) final", run.n - 1))
+    out.append(("g) final" if run.status == "ok" else f"last sample\n({run.status})", run.n - 1))
     del t0, tend
     return out
 
