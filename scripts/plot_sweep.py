@@ -73,9 +73,11 @@ def parse_args(argv):
 
 
 def read_results(path):
-    table = jl.read_csv_table(path, REQUIRED, string_columns=("status",), allow_empty_fields=True)
+    table = jl.read_csv_table(path, REQUIRED, string_columns=("status", "message"),
+                              allow_empty_fields=True)
     header = table["__header__"]
-    axes = header[:header.index("status")]
+    # axis columns: those before "status", less a leading "index" (shard files have one)
+    axes = [c for c in header[:header.index("status")] if c != "index"]
     if not axes:
         raise InputError(path, "no axis columns before 'status' (expected e.g. "
                                "control.thrust_torque, springs.k_hip, springs.k_knee)")

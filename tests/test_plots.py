@@ -136,6 +136,41 @@ class RunFigures(unittest.TestCase):
         for key in ("ax", "ay", "bx", "by", "cx", "cy", "dx", "dy", "xg", "yg"):
             self.assertEqual(len(data[key]), len(data["t"]), key)
 
+    @unittest.skipUnless(shutil.which("node"), "node is not on PATH (HTML player script not run)")
+    def test_html_player_runs(self):
+        """Run the page's script under node with a minimal DOM stub: play, then seek."""
+        stub = r"""
+const fs = require("fs");
+const html = fs.readFileSync(process.argv[2], "utf8");
+const script = html.split("<script>")[1].split("</script>")[0];
+const els = {};
+function el(id) { if (!els[id]) els[id] = { attrs: {}, value: "0", checked: true, textContent: "",
+  namespaceURI: "ns", setAttribute(k, v) { this.attrs[k] = String(v); },
+  addEventListener(ev, f) { this["on" + ev] = f; }, appendChild() {} }; return els[id]; }
+el("speed").value = "1";
+global.document = { getElementById: el, createElementNS: () => ({ setAttribute() {} }) };
+const rafs = []; global.requestAnimationFrame = (f) => rafs.push(f);
+eval(script);
+el("play").onclick();
+let now = 0;
+for (let k = 0; k < 101 && rafs.length; k++) { rafs.shift()(now); now += 10; }
+const played = el("info").textContent.split("\n")[0];
+el("slider").value = "1.5"; el("slider").oninput();
+console.log(JSON.stringify({played, seek: el("info").textContent.split("\n")[0],
+                            body: el("body").attrs.points, com: el("com").attrs.cy}));
+"""
+        js = os.path.join(Shared.tmp, "player_check.js")
+        with open(js, "w") as fh:
+            fh.write(stub)
+        r = subprocess.run(["node", js, os.path.join(Shared.fig_dir, "jump.html")],
+                           capture_output=True, text=True, timeout=60)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        out = json.loads(r.stdout.strip().splitlines()[-1])
+        self.assertIn("t = 1.000 s", out["played"])  # 1 s of real time at speed 1
+        self.assertIn("t = 1.500 s", out["seek"])
+        self.assertEqual(len(out["body"].split()), 4)  # a, b, c, d
+        self.assertTrue(math.isfinite(float(out["com"])))
+
     def test_fps_speed_and_formats(self):
         out = os.path.join(Shared.tmp, "figs_fps")
         r = run_script(PLOT_RUN, Shared.run_dir, "--out", out, "--format", "png", "--anim", "gif",
