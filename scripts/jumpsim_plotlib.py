@@ -11,12 +11,18 @@ import math
 import os
 import sys
 
-import numpy as np
+try:
+    import numpy as np
+    import matplotlib
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402  (after the backend is chosen)
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt  # noqa: E402  (after the backend is chosen)
+except ImportError as _exc:  # e.g. run with a python3 that does not see Debian's packages
+    print(f"{os.path.basename(sys.argv[0]) or 'jumpsim plots'}: error: {sys.executable}: cannot "
+          f"import {_exc.name or 'numpy/matplotlib'}; run the script with /usr/bin/python3 "
+          "(Debian python3-matplotlib python3-numpy python3-pil; scripts/setup.sh installs them)",
+          file=sys.stderr)
+    sys.exit(2)
 
 EXIT_BAD_INPUT = 2
 

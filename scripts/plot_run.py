@@ -23,9 +23,8 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
+import jumpsim_plotlib as jl  # noqa: E402  (checks numpy/matplotlib, selects Agg)
 import numpy as np  # noqa: E402
-
-import jumpsim_plotlib as jl  # noqa: E402  (selects the Agg backend)
 from jumpsim_plotlib import InputError, plt  # noqa: E402
 
 PROG = "plot_run.py"
@@ -346,7 +345,6 @@ def energy_balance(run):
 def stick_moments(run):
     """The paper's seven configurations: list of (label, row index)."""
     ev = run.ev
-    t0, tend = run.t[0], run.t[-1]
     out = [("a) initial", 0)]
 
     def add(label, t, prefer_first=True):
@@ -364,7 +362,6 @@ def stick_moments(run):
         add("e) touchdown\npreparation", 0.5 * (ev["apex"] + ev["touchdown"]))
     add("f) touchdown", ev["touchdown"])
     out.append(("g) final" if run.status == "ok" else f"last sample\n({run.status})", run.n - 1))
-    del t0, tend
     return out
 
 

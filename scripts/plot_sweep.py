@@ -23,9 +23,8 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
+import jumpsim_plotlib as jl  # noqa: E402  (checks numpy/matplotlib, selects Agg)
 import numpy as np  # noqa: E402
-
-import jumpsim_plotlib as jl  # noqa: E402
 from jumpsim_plotlib import InputError, plt  # noqa: E402
 
 PROG = "plot_sweep.py"
