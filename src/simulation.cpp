@@ -653,6 +653,8 @@ Result simulate(const Params& params, const SampleSink& sink) {
       Runner<Stepper> r(params, Stepper(o.atol, o.rtol, 1.0, 1.0, o.max_step), sink);
       return r.run();
     }
+    case Integrator::rosenbrock4:
+      throw std::invalid_argument("simulation.integrator = rosenbrock4 is not available yet");
     case Integrator::dopri5:
     default: {
       auto stepper =

@@ -14,7 +14,11 @@
 
 namespace jumpsim {
 
-enum class Integrator { dopri5, bulirsch_stoer };
+enum class Integrator {
+  dopri5,          // Dormand–Prince 5(4), dense output (explicit)
+  bulirsch_stoer,  // extrapolation, dense output (explicit)
+  rosenbrock4,     // Kaps–Rentrop 4(3), L-stable linearly implicit, dense output
+};
 enum class ContactModel {
   bilateral,   // feet stay down after touchdown to t_end; R_y < 0 is reported as a warning
   unilateral,  // the biped may leave the ground again (a new flight and touchdown)
