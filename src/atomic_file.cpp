@@ -65,12 +65,14 @@ AtomicFile::~AtomicFile() {
 }
 
 void AtomicFile::write(std::string_view bytes) {
+  if (!f_) throw IoError(fmt::format("cannot write {}: already committed", target_.string()));
   if (bytes.empty()) return;
   if (std::fwrite(bytes.data(), 1, bytes.size(), f_) != bytes.size())
     throw IoError(fmt::format("cannot write {}: {}", temp_.string(), errno_text()));
 }
 
 void AtomicFile::commit() {
+  if (!f_) throw IoError(fmt::format("cannot commit {}: already committed", target_.string()));
   if (std::fflush(f_) != 0 || ::fsync(::fileno(f_)) != 0)
     throw IoError(fmt::format("cannot write {}: {}", temp_.string(), errno_text()));
   const int rc = std::fclose(f_);

@@ -8,8 +8,10 @@
 #include <fmt/format.h>
 #include <fstream>
 #include <functional>
+#include <cerrno>
+#include <cstdlib>
 #include <limits>
-#include <set>
+#include <map>
 #include <sstream>
 
 namespace jumpsim {
@@ -19,7 +21,9 @@ ConfigError::ConfigError(std::string source, std::string key, std::string value,
     : std::runtime_error([&] {
         std::string where = source;
         if (line > 0) where += fmt::format(":{}:{}", line, column);
-        if (key.empty()) return fmt::format("{}: {}", where, expected);
+        if (key.empty() && value.empty()) return fmt::format("{}: {}", where, expected);
+        if (key.empty()) return fmt::format("{}: '{}': {}", where, value, expected);
+        if (value.empty()) return fmt::format("{}: {}: {}", where, key, expected);
         return fmt::format("{}: {} = '{}': {}", where, key, value, expected);
       }()),
       source_(std::move(source)),
@@ -47,6 +51,15 @@ std::string range_text(double lo, double hi, bool lo_open, bool hi_open) {
   if (hi == kInf) return fmt::format("{} {}", lo_open ? ">" : ">=", n(lo));
   if (lo == -kInf) return fmt::format("{} {}", hi_open ? "<" : "<=", n(hi));
   return fmt::format("{}{}, {}{}", lo_open ? "(" : "[", n(lo), n(hi), hi_open ? ")" : "]");
+}
+
+// "a number > 0 N·m/rad", "one of: bilateral | unilateral", for messages.
+std::string expected_text(const Entry& e) {
+  if (e.spec.kind == KeyKind::choice) return "one of: " + e.spec.range;
+  const bool interval = e.spec.range[0] == '(' || e.spec.range[0] == '[';
+  return fmt::format("{}{}{}{}{}", e.spec.kind == KeyKind::integer ? "a whole number" : "a number",
+                     interval ? " in " : " ", e.spec.range, e.spec.unit.empty() ? "" : " ",
+                     e.spec.unit);
 }
 
 Entry number(std::string path, std::string unit, std::string meaning, double lo, double hi,
@@ -181,6 +194,60 @@ std::string trim(std::string_view s) {
   return std::string(s.substr(b, e - b + 1));
 }
 
+// A value as shown in a message: control characters escaped, at most 60 characters.
+std::string shown(std::string_view v) {
+  std::string out;
+  for (char c : v) {
+    if (out.size() >= 60) {
+      out += "...";
+      break;
+    }
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f)
+      out += fmt::format("\\x{:02x}", u);
+    else
+      out += c;
+  }
+  return out;
+}
+
+// A list or mapping as one line of YAML flow text, for messages.
+std::string flow_text(const YAML::Node& n) {
+  try {
+    YAML::Emitter em;
+    em << YAML::Flow << n;
+    if (em.good()) return shown(em.c_str());
+  } catch (const YAML::Exception&) {
+  }
+  return n.IsSequence() ? "[...]" : "{...}";
+}
+
+// Why `s` (already trimmed, not a valid number) is refused.
+std::string number_problem(const std::string& s) {
+  std::string lower;
+  for (char c : s) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::string_view l = lower;
+  const std::string_view body = l.substr(!l.empty() && (l[0] == '+' || l[0] == '-') ? 1 : 0);
+  if (body == "nan" || body == ".nan" || body == "inf" || body == ".inf" || body == "infinity")
+    return "not a finite number; expected a finite decimal number";
+  if (body.size() > 2 && body[0] == '0' && (body[1] == 'x' || body[1] == 'o' || body[1] == 'b'))
+    return "hexadecimal, octal and binary are not accepted; expected a finite decimal number";
+  bool numeric_chars = !body.empty();
+  for (char c : body)
+    if (!(std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == 'e' || c == '+' ||
+          c == '-'))
+      numeric_chars = false;
+  if (numeric_chars) {
+    // Well-formed but beyond a double (1e999): strtod says so with ERANGE and ±HUGE_VAL.
+    errno = 0;
+    char* end = nullptr;
+    const double v = std::strtod(s.c_str(), &end);
+    if (end == s.c_str() + s.size() && errno == ERANGE && std::isinf(v))
+      return "too large: overflows a double; expected a finite decimal number";
+  }
+  return "expected a finite decimal number";
+}
+
 std::size_t edit_distance(std::string_view a, std::string_view b) {
   std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
   for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
@@ -208,86 +275,151 @@ void set_checked(Params& p, const Entry& e, std::string_view raw, const std::str
   const std::string value = trim(raw);
   const std::string& key = e.spec.path;
   if (value.empty())
-    throw ConfigError(origin, key, value, "missing value: expected " + e.spec.range, line, col);
+    throw ConfigError(origin, key, value, "missing value: expected " + expected_text(e), line, col);
   if (e.spec.kind == KeyKind::choice) {
     const auto& ch = e.spec.choices;
     if (std::find(ch.begin(), ch.end(), value) == ch.end())
-      throw ConfigError(origin, key, value, "expected one of: " + e.spec.range, line, col);
+      throw ConfigError(origin, key, shown(value), "expected one of: " + e.spec.range, line, col);
     e.set_choice(p, value);
     return;
   }
   const auto v = parse_number(value);
   if (!v)
-    throw ConfigError(origin, key, value,
-                      fmt::format("expected a finite decimal number{}{}",
-                                  e.spec.unit.empty() ? "" : " in ", e.spec.unit),
+    throw ConfigError(origin, key, shown(value),
+                      fmt::format("{}{}{}", number_problem(value),
+                                  e.spec.unit.empty() ? "" : ", in ", e.spec.unit),
                       line, col);
   const bool below = e.lo_open ? !(*v > e.lo) : !(*v >= e.lo);
   const bool above = e.hi_open ? !(*v < e.hi) : !(*v <= e.hi);
   if (below || above)
-    throw ConfigError(origin, key, value,
+    throw ConfigError(origin, key, shown(value),
                       fmt::format("out of range: expected {}{}{}", e.spec.range,
                                   e.spec.unit.empty() ? "" : " ", e.spec.unit),
                       line, col);
   if (e.spec.kind == KeyKind::integer) {
     if (*v != std::floor(*v))
-      throw ConfigError(origin, key, value, "expected a whole number", line, col);
+      throw ConfigError(origin, key, shown(value), "expected a whole number", line, col);
     p.sim.max_steps = static_cast<std::int64_t>(*v);
     return;
   }
   e.num(p) = *v;
 }
 
-std::string unknown_key_message(const std::string& path) {
-  if (auto s = suggest_key(path)) return fmt::format("unknown key (did you mean '{}'?)", *s);
-  return "unknown key (see the configuration reference in README.md)";
+// The longest proper prefix of `path` that is itself a key, if any ("control.kp" for
+// "control.kp.x"): a key path that runs through a single value.
+std::optional<std::string> key_prefix(std::string_view path) {
+  for (auto dot = path.find('.'); dot != std::string_view::npos; dot = path.find('.', dot + 1))
+    if (find_entry(path.substr(0, dot))) return std::string(path.substr(0, dot));
+  return std::nullopt;
 }
 
-void walk(Params& p, const YAML::Node& node, const std::string& prefix, const std::string& source) {
+std::string first_key_in(const std::string& section) {
+  for (const Entry& e : table())
+    if (e.spec.path.compare(0, section.size() + 1, section + ".") == 0) return e.spec.path;
+  return section;
+}
+
+std::string unknown_key_message(const std::string& path) {
+  if (auto k = key_prefix(path))
+    return fmt::format("unknown key: '{}' is a single value, not a section", *k);
+  if (auto s = suggest_key(path)) return fmt::format("unknown key (did you mean '{}'?)", *s);
+  return "unknown key (`jumpsim keys` lists them all)";
+}
+
+bool is_quoted(const YAML::Node& n) { return n.Tag() == "!"; }
+
+// Where each key's value was given in the file (1-based line, column), for cross-key messages.
+// An override replaces the mark with its own origin ("--set '...'") and no line.
+struct Mark {
+  int line = -1, column = -1;
+  std::string origin;  // empty: the file
+};
+using Marks = std::map<std::string, Mark>;
+
+void walk(Params& p, const YAML::Node& node, const std::string& prefix, const std::string& source,
+          Marks& marks) {
   const auto m = node.Mark();
   if (!node.IsMap()) {
-    throw ConfigError(source, prefix, node.IsScalar() ? node.Scalar() : "",
-                      prefix.empty() ? "the top level must be a mapping of sections"
-                                     : "expected a mapping (a section of keys)",
+    const std::string v = node.IsScalar() ? shown(node.Scalar()) : flow_text(node);
+    throw ConfigError(source, prefix, v,
+                      prefix.empty() ? "the top level must be a mapping of sections (biped, "
+                                       "control, springs, landing, simulation)"
+                                     : "expected a mapping (a section of keys), not a single "
+                                       "value or a list",
                       m.line + 1, m.column + 1);
   }
-  std::set<std::string> seen;
+  std::map<std::string, int> seen;  // name → line of its first occurrence
   for (const auto& kv : node) {
+    const auto km = kv.first.Mark();
+    if (!kv.first.IsScalar())
+      throw ConfigError(source, prefix, flow_text(kv.first),
+                        "a key must be a plain name, not a list or mapping", km.line + 1,
+                        km.column + 1);
     const std::string name = kv.first.Scalar();
     const std::string path = prefix.empty() ? name : prefix + "." + name;
-    const auto km = kv.first.Mark();
     // yaml-cpp 0.7 keeps the first of duplicate keys silently: refuse them.
-    if (!seen.insert(name).second)
-      throw ConfigError(source, path, "", "duplicate key", km.line + 1, km.column + 1);
+    if (const auto [it, fresh] = seen.emplace(name, km.line + 1); !fresh)
+      throw ConfigError(source, shown(path), "",
+                        fmt::format("duplicate key (first given at line {})", it->second),
+                        km.line + 1, km.column + 1);
+    if (name.empty() || name.find('.') != std::string::npos)
+      throw ConfigError(source, shown(path), "",
+                        name.empty() ? "empty key name"
+                                     : "a key name cannot contain '.': nest the sections instead",
+                        km.line + 1, km.column + 1);
     if (const Entry* e = find_entry(path)) {
       const YAML::Node& v = kv.second;
       const auto vm = v.Mark();
       if (v.IsNull())
-        throw ConfigError(source, path, "", "missing value: expected " + e->spec.range,
+        throw ConfigError(source, path, "", "missing value: expected " + expected_text(*e),
                           km.line + 1, km.column + 1);
       if (!v.IsScalar())
-        throw ConfigError(source, path, "", "expected a single value, not a list or mapping",
+        throw ConfigError(source, path, flow_text(v),
+                          fmt::format("expected {}, not a {}", expected_text(*e),
+                                      v.IsSequence() ? "list" : "mapping"),
+                          vm.line + 1, vm.column + 1);
+      if (e->spec.kind != KeyKind::choice && is_quoted(v))
+        throw ConfigError(source, path, shown(v.Scalar()),
+                          "expected a number, not a quoted string (remove the quotes)",
                           vm.line + 1, vm.column + 1);
       set_checked(p, *e, v.Scalar(), source, vm.line + 1, vm.column + 1);
+      marks[path] = Mark{vm.line + 1, vm.column + 1, ""};
     } else if (is_section(path)) {
       if (kv.second.IsNull()) continue;  // an empty section keeps its defaults
-      walk(p, kv.second, path, source);
+      walk(p, kv.second, path, source, marks);
     } else {
-      throw ConfigError(source, path, "", unknown_key_message(path), km.line + 1, km.column + 1);
+      throw ConfigError(source, shown(path), "", unknown_key_message(path), km.line + 1,
+                        km.column + 1);
     }
   }
 }
 
 void apply_overrides(Params& p, const std::vector<std::string>& overrides,
-                     const std::string& source) {
+                     const std::string& source, Marks& marks) {
   for (const std::string& o : overrides) {
     const auto eq = o.find('=');
-    const std::string origin = fmt::format("--set '{}' (over {})", o, source);
+    const std::string origin = fmt::format("--set '{}' (over {})", shown(o), source);
     if (eq == std::string::npos)
-      throw ConfigError(origin, "", "", "expected key.path=value");
-    set_value(p, trim(std::string_view(o).substr(0, eq)), std::string_view(o).substr(eq + 1),
-              origin);
+      throw ConfigError(origin, "", "", "expected key.path=value, e.g. control.thrust_torque=600");
+    const std::string key = trim(std::string_view(o).substr(0, eq));
+    if (key.empty())
+      throw ConfigError(origin, "", "", "empty key: expected key.path=value");
+    set_value(p, key, std::string_view(o).substr(eq + 1), origin);
+    marks[key] = Mark{-1, -1, origin};  // no longer the file's value
   }
+}
+
+// Rechecks one number against its range (validate() on Params built in code).
+void check_range(const Params& p, const Entry& e, const std::string& source) {
+  if (e.spec.kind == KeyKind::choice) return;
+  const double v = e.spec.kind == KeyKind::integer ? static_cast<double>(p.sim.max_steps)
+                                                   : e.num(const_cast<Params&>(p));
+  const bool below = e.lo_open ? !(v > e.lo) : !(v >= e.lo);
+  const bool above = e.hi_open ? !(v < e.hi) : !(v <= e.hi);
+  if (!std::isfinite(v) || below || above)
+    throw ConfigError(source, e.spec.path, fmt::format("{}", v),
+                      fmt::format("out of range: expected {}{}{}", e.spec.range,
+                                  e.spec.unit.empty() ? "" : " ", e.spec.unit));
 }
 
 }  // namespace
@@ -304,6 +436,7 @@ std::optional<double> parse_number(std::string_view text) {
   const char* b = s.data();
   const char* e = s.data() + s.size();
   if (*b == '+') ++b;
+  if (b == e || *b == '+' || (*b == '-' && s[0] == '+')) return std::nullopt;  // "+", "+-1"
   const auto r = std::from_chars(b, e, v);
   if (r.ec != std::errc() || r.ptr != e || !std::isfinite(v)) return std::nullopt;
   return v;
@@ -324,29 +457,37 @@ const KeySpec* find_key(std::string_view path) {
 }
 
 std::optional<std::string> suggest_key(std::string_view wrong) {
+  // Candidates: every key and every section. Distance: the edit distance of the whole path, or
+  // that of the last component plus 2 when the sections differ (a key put in the wrong section).
+  auto split = [](std::string_view path) {
+    const auto dot = path.rfind('.');
+    return dot == std::string_view::npos
+               ? std::pair<std::string_view, std::string_view>{"", path}
+               : std::pair<std::string_view, std::string_view>{path.substr(0, dot),
+                                                               path.substr(dot + 1)};
+  };
+  const auto [wparent, wleaf] = split(wrong);
+  std::vector<std::string> cands;
+  for (const Entry& e : table()) {
+    const std::string& k = e.spec.path;
+    for (auto dot = k.find('.'); dot != std::string::npos; dot = k.find('.', dot + 1))
+      if (std::find(cands.begin(), cands.end(), k.substr(0, dot)) == cands.end())
+        cands.push_back(k.substr(0, dot));
+    cands.push_back(k);
+  }
   std::optional<std::string> best;
   std::size_t best_d = std::numeric_limits<std::size_t>::max();
-  auto consider = [&](const std::string& cand, std::string_view against) {
-    const std::size_t d = edit_distance(against, cand);
+  for (const std::string& c : cands) {
+    const auto [cparent, cleaf] = split(c);
+    std::size_t d = edit_distance(wrong, c);
+    if (cparent != wparent) d = std::min(d, edit_distance(wleaf, cleaf) + 2);
     if (d < best_d) {
       best_d = d;
-      best = cand;
-    }
-  };
-  // Compare full paths, and leaf names within the same section.
-  const auto dot = wrong.rfind('.');
-  const std::string_view leaf = dot == std::string_view::npos ? wrong : wrong.substr(dot + 1);
-  for (const Entry& e : table()) {
-    consider(e.spec.path, wrong);
-    const auto d2 = e.spec.path.rfind('.');
-    const std::string eleaf = e.spec.path.substr(d2 + 1);
-    if (edit_distance(leaf, eleaf) <= 2 && edit_distance(leaf, eleaf) < best_d) {
-      best_d = edit_distance(leaf, eleaf);
-      best = e.spec.path;
+      best = c;
     }
   }
   const std::size_t limit = std::max<std::size_t>(2, wrong.size() / 4);
-  if (best && best_d <= limit) return best;
+  if (best && best_d > 0 && best_d <= limit) return best;
   return std::nullopt;
 }
 
@@ -354,8 +495,10 @@ void set_value(Params& p, std::string_view path, std::string_view value, const s
   const Entry* e = find_entry(path);
   if (!e) {
     const std::string k(path);
-    throw ConfigError(origin, k, std::string(value),
-                      is_section(k) ? "is a section, not a key" : unknown_key_message(k));
+    throw ConfigError(origin, shown(k), shown(trim(value)),
+                      is_section(k) ? "is a section, not a key: give one of its keys, e.g. " +
+                                          first_key_in(k)
+                                    : unknown_key_message(k));
   }
   set_checked(p, *e, value, origin, -1, -1);
 }
@@ -375,22 +518,34 @@ std::optional<double> get_number(const Params& p, std::string_view path) {
   return e->num(const_cast<Params&>(p));
 }
 
-void validate(const Params& p, const std::string& source) {
+namespace {
+
+void validate_marked(const Params& p, const std::string& source, const Marks& marks) {
+  for (const Entry& e : table()) check_range(p, e, source);
+  auto fail = [&](const std::string& key, double value, const std::string& expected) {
+    const auto it = marks.find(key);
+    const Mark m = it == marks.end() ? Mark{} : it->second;
+    throw ConfigError(m.origin.empty() ? source : m.origin, key, fmt::format("{}", value), expected,
+                      m.line, m.column);
+  };
   auto link = [&](const char* name, const Link& l) {
     if (!(l.com < l.length))
-      throw ConfigError(source, fmt::format("biped.{}.com", name), fmt::format("{}", l.com),
-                        fmt::format("must lie in (0, biped.{}.length = {}) m", name, l.length));
+      fail(fmt::format("biped.{}.com", name), l.com,
+           fmt::format("must lie in (0, biped.{}.length = {}) m", name, l.length));
   };
   link("shin", p.biped.shin);
   link("thigh", p.biped.thigh);
   link("trunk", p.biped.trunk);
   if (!(p.control.crouch_knee_angle < p.control.straight_knee_angle))
-    throw ConfigError(source, "control.crouch.knee_angle",
-                      fmt::format("{}", p.control.crouch_knee_angle),
-                      fmt::format("must be below control.straight_knee_angle = {} rad (the knee "
-                                  "bends to crouch)",
-                                  p.control.straight_knee_angle));
+    fail("control.crouch.knee_angle", p.control.crouch_knee_angle,
+         fmt::format("must be below control.straight_knee_angle = {} rad (the knee bends to "
+                     "crouch)",
+                     p.control.straight_knee_angle));
 }
+
+}  // namespace
+
+void validate(const Params& p, const std::string& source) { validate_marked(p, source, {}); }
 
 Params load_config_string(const std::string& yaml, const std::string& source,
                           const std::vector<std::string>& overrides) {
@@ -398,13 +553,22 @@ Params load_config_string(const std::string& yaml, const std::string& source,
   YAML::Node root;
   try {
     root = YAML::Load(yaml);
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError(source, "", "", "YAML syntax error: " + e.msg, e.mark.line + 1,
-                      e.mark.column + 1);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(source, "", "", "YAML syntax error: " + e.msg,
+                      e.mark.is_null() ? -1 : e.mark.line + 1, e.mark.column + 1);
   }
-  if (root && !root.IsNull()) walk(p, root, "", source);
-  apply_overrides(p, overrides, source);
-  validate(p, source);
+  if (!root || root.IsNull())
+    throw ConfigError(source, "", "",
+                      "the configuration is empty: give at least one section, or write {} for "
+                      "all the defaults");
+  Marks marks;
+  try {
+    walk(p, root, "", source, marks);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(source, "", "", "YAML error: " + e.msg, e.mark.line + 1, e.mark.column + 1);
+  }
+  apply_overrides(p, overrides, source, marks);
+  validate_marked(p, source, marks);
   return p;
 }
 
