@@ -1,0 +1,110 @@
+// Constrained dynamics of support (3) and flight (1): the fast path against the 5×5 system, and the
+// constraints it must satisfy.
+#include "dynamics.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "test_helpers.hpp"
+
+namespace jumpsim {
+namespace {
+
+using testing::expect_near;
+
+const Model& paper_model() {
+  static const Model m = make_model(Biped{});
+  return m;
+}
+
+// A state on the constraint manifold: x_G = 0 and ẋ_G = 0 (x and ẋ chosen to satisfy them).
+std::pair<Vec5, Vec5> constrained_state(std::mt19937& rng, Contact c) {
+  const Model& m = paper_model();
+  std::uniform_real_distribution<double> ang(-0.5, 0.5), rate(-3, 3);
+  Vec5 q, qd;
+  q << ang(rng), ang(rng), ang(rng), 0, c == Contact::flight ? 0.1 : 0.0;
+  qd << rate(rng), rate(rng), rate(rng), 0, c == Contact::flight ? rate(rng) : 0.0;
+  // Project the angles so that x_G = 0 with x = 0: rotate α3 to cancel the moment sum.
+  const double s = (m.K1 * std::sin(q[0]) + m.K2 * std::sin(q[1])) / m.K3;
+  q[2] = -std::asin(std::clamp(s, -0.9, 0.9));
+  q[0] = -std::asin(std::clamp((m.K2 * std::sin(q[1]) + m.K3 * std::sin(q[2])) / m.K1, -1.0, 1.0));
+  // ẋ_G = 0 with ẋ = 0: solve for α̇3.
+  qd[2] = -(m.K1 * std::cos(q[0]) * qd[0] + m.K2 * std::cos(q[1]) * qd[1]) / (m.K3 * std::cos(q[2]));
+  return {q, qd};
+}
+
+TEST(Dynamics, FastPathEqualsFullSystem) {
+  std::mt19937 rng(7);
+  for (Contact c : {Contact::support, Contact::flight}) {
+    for (int i = 0; i < 50; ++i) {
+      const auto [q, qd] = constrained_state(rng, c);
+      const double Gb = std::uniform_real_distribution<double>(-500, 500)(rng);
+      const Accel a = constrained_dynamics(paper_model(), c, q, qd, Gb);
+      const Accel b = constrained_dynamics_5x5(paper_model(), c, q, qd, Gb);
+      EXPECT_TRUE(expect_near(a.qdd, b.qdd, 1e-9 * std::max(1.0, b.qdd.norm())));
+      EXPECT_NEAR(a.R_y, b.R_y, 1e-9 * std::max(1.0, std::abs(b.R_y)));
+      EXPECT_NEAR(a.Gamma_c, b.Gamma_c, 1e-9 * std::max(1.0, std::abs(b.Gamma_c)));
+    }
+  }
+}
+
+// The solution satisfies the equations of motion (3)/(1) with the phase's constraints.
+TEST(Dynamics, SolutionSatisfiesEquationsOfMotion) {
+  const Model& m = paper_model();
+  std::mt19937 rng(11);
+  for (Contact c : {Contact::support, Contact::flight}) {
+    for (int i = 0; i < 20; ++i) {
+      const auto [q, qd] = constrained_state(rng, c);
+      const double Gb = 123.0;
+      const Accel a = constrained_dynamics(m, c, q, qd, Gb);
+      Vec5 force;
+      force << Gb, -Gb + a.Gamma_c, -a.Gamma_c, 0.0, a.R_y;  // B Γ + (0,0,0,R_x=0,R_y)
+      const Vec5 res = inertia_matrix(m, q) * a.qdd + bias_vector(m, q, qd) - force;
+      EXPECT_LT(res.norm(), 1e-9 * (1.0 + force.norm()));
+      EXPECT_EQ(a.qdd[3], 0.0);
+      if (c == Contact::support) {
+        EXPECT_EQ(a.qdd[4], 0.0);
+      }
+      if (c == Contact::flight) {
+        EXPECT_EQ(a.R_y, 0.0);
+      }
+    }
+  }
+}
+
+// ẍ_G = 0 in both phases (R_x = 0), and in flight ÿ_G = −g (only gravity acts).
+TEST(Dynamics, CentreOfMassAccelerations) {
+  const Model& m = paper_model();
+  std::mt19937 rng(3);
+  const double h = 1e-6;
+  for (Contact c : {Contact::support, Contact::flight}) {
+    for (int i = 0; i < 20; ++i) {
+      const auto [q, qd] = constrained_state(rng, c);
+      const Accel a = constrained_dynamics(m, c, q, qd, -40.0);
+      // d/dt of ẋ_G, ẏ_G along the motion, by central differences of (9).
+      const CentreOfMass Gp = centre_of_mass(m, q + h * qd, qd + h * a.qdd);
+      const CentreOfMass Gm = centre_of_mass(m, q - h * qd, qd - h * a.qdd);
+      const double ddxG = (Gp.dx - Gm.dx) / (2 * h), ddyG = (Gp.dy - Gm.dy) / (2 * h);
+      EXPECT_NEAR(ddxG, 0.0, 1e-6);
+      if (c == Contact::flight) {
+        EXPECT_NEAR(ddyG, -m.g, 1e-6);
+      }
+      if (c == Contact::support) {
+        EXPECT_NEAR(a.R_y, m.M * (m.g + ddyG), 1e-4);
+      }
+    }
+  }
+}
+
+// At the rest state (18) the ground carries the weight exactly, whatever the knee torque.
+TEST(Dynamics, GroundReactionAtRestIsWeight) {
+  const Model& m = paper_model();
+  for (double Gb : {-12.0, 0.0, 300.0}) {
+    const Accel a = constrained_dynamics(m, Contact::support, Vec5::Zero(), Vec5::Zero(), Gb);
+    EXPECT_NEAR(a.R_y, 735.75, 1e-10) << "Gamma_b = " << Gb;
+  }
+}
+
+}  // namespace
+}  // namespace jumpsim

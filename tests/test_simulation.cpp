@@ -1,0 +1,311 @@
+// The whole jump: the paper's numbers (as model.md restates what this model gives) and the
+// invariants of Section 2, checked on the time series.
+#include "simulation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+#include "csv_writer.hpp"
+
+namespace jumpsim {
+namespace {
+
+struct JumpRun {
+  Result result;
+  std::vector<Sample> samples;
+};
+
+JumpRun run(const Params& p) {
+  JumpRun r;
+  r.result = simulate(p, [&](const Sample& s) { r.samples.push_back(s); });
+  return r;
+}
+
+const JumpRun& paper_run() {
+  static const JumpRun r = run(Params{});
+  return r;
+}
+
+// Fine samples (20 kHz) for the integrated energy balance.
+const JumpRun& fine_run() {
+  static const JumpRun r = [] {
+    Params p;
+    p.sim.sample_rate = 20000;
+    return run(p);
+  }();
+  return r;
+}
+
+double rel(double a, double b) { return std::abs(a - b) / std::abs(b); }
+
+TEST(Simulation, PaperJumpMatchesModelReference) {
+  const JumpRun& r = paper_run();
+  ASSERT_EQ(r.result.status, Status::ok) << r.result.message;
+  const Summary& s = r.result.summary;
+  // model.md, "What the paper reports, and what this model gives" (to the digits given there).
+  EXPECT_NEAR(s.thrust_start, 0.711, 0.0005);
+  EXPECT_NEAR(s.takeoff, 0.782, 0.0005);
+  EXPECT_NEAR(s.touchdown, 1.079, 0.0005);
+  EXPECT_NEAR(s.max_com_rise, 0.0912, 0.00005);
+  EXPECT_NEAR(s.R_y_peak, 2450.0, 0.5);
+  EXPECT_NEAR(s.takeoff_com_velocity, 1.40, 0.005);
+  EXPECT_NEAR(s.W_total, 640.5, 0.05);
+  EXPECT_NEAR(s.thrust_duration, 0.071, 0.0005);
+  EXPECT_NEAR(s.end, 1.8, 1e-12);
+  EXPECT_EQ(s.touchdowns, 1);
+  // And the paper itself where model.md says they agree (< 0.1 %, 1 %).
+  EXPECT_LT(rel(s.max_com_rise, 0.0913), 2e-3);
+  EXPECT_LT(rel(s.W_total, 635.5), 0.01);
+}
+
+TEST(Simulation, PaperJumpAt600Nm) {
+  Params p;
+  p.control.thrust_torque = 600.0;
+  const Result r = simulate(p);
+  ASSERT_EQ(r.status, Status::ok) << r.message;
+  EXPECT_NEAR(r.summary.max_com_rise, 0.219, 0.0005);  // paper: ≈ 0.22 m
+  EXPECT_NEAR(r.summary.thrust_duration, 0.046, 0.0005);
+  // R_y < 0 after touchdown at this thrust (model.md): reported, not hidden.
+  EXPECT_LT(r.summary.R_y_min_after_touchdown, 0.0);
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_NE(r.warnings[0].find("R_y < 0"), std::string::npos);
+}
+
+TEST(Simulation, SpringsOfSection4) {
+  Params p;
+  p.control.thrust_torque = 260.0;
+  p.springs = SpringParams{75.0, 61.0};
+  const Result r = simulate(p);
+  ASSERT_EQ(r.status, Status::ok) << r.message;
+  EXPECT_NEAR(r.summary.max_com_rise, 0.0912, 0.00005);
+  EXPECT_NEAR(r.summary.W_total, 579.0, 0.5);
+}
+
+// Thrust duration falls strictly as Γbp grows (Section 3).
+TEST(Simulation, ThrustDurationDecreasesWithThrustTorque) {
+  double prev = INFINITY;
+  for (double G : {250.0, 300.0, 400.0, 600.0}) {
+    Params p;
+    p.control.thrust_torque = G;
+    p.sim.t_end = 1.0;  // the thrust is over by then
+    const Result r = simulate(p);
+    ASSERT_TRUE(std::isfinite(r.summary.thrust_duration)) << G;
+    EXPECT_LT(r.summary.thrust_duration, prev) << G;
+    prev = r.summary.thrust_duration;
+  }
+}
+
+TEST(Simulation, GroundReactionStartsAtWeight) {
+  EXPECT_NEAR(paper_run().result.summary.R_y_initial, 735.75, 1e-9);
+}
+
+TEST(Simulation, EventSequence) {
+  std::vector<std::string> names;
+  for (const Event& e : paper_run().result.events)
+    if (e.name != "foot_apex") names.push_back(e.name);
+  const std::vector<std::string> expected = {"start",   "crouch_floor_off", "thrust_start",
+                                             "takeoff", "apex",             "touchdown",
+                                             "end"};
+  EXPECT_EQ(names, expected);
+}
+
+TEST(Simulation, CentreOfMassStaysOnTheVertical) {
+  double worst = 0.0;
+  for (const Sample& s : paper_run().samples) worst = std::max(worst, std::abs(s.G.x));
+  EXPECT_LT(worst, 1e-8);
+  EXPECT_LT(paper_run().result.summary.max_abs_x_G, 1e-8);
+  for (const Sample& s : paper_run().samples) ASSERT_EQ(s.q[3], 0.0);  // x ≡ 0
+}
+
+TEST(Simulation, AngularMomentumAboutComVanishes) {
+  double worst = 0.0;
+  for (const Sample& s : paper_run().samples) worst = std::max(worst, std::abs(s.H_G));
+  EXPECT_LT(worst, 1e-6);  // kg·m²/s; link momenta are O(10)
+  EXPECT_LT(paper_run().result.summary.max_flight_H_G, 1e-6);
+}
+
+TEST(Simulation, BallisticCentreOfMassInFlight) {
+  const JumpRun& r = paper_run();
+  const Summary& s = r.result.summary;
+  const Sample* first = nullptr;
+  int n = 0;
+  for (const Sample& x : r.samples) {
+    if (phase_contact(x.phase) != Contact::flight) continue;
+    if (!first) first = &x;
+    const double dt = x.t - first->t;
+    EXPECT_NEAR(x.G.y, first->G.y + first->G.dy * dt - 0.5 * 9.81 * dt * dt, 1e-8) << x.t;
+    EXPECT_NEAR(x.G.dy, first->G.dy - 9.81 * dt, 1e-8) << x.t;
+    ++n;
+  }
+  EXPECT_GT(n, 250);
+  // The apex is where ẏ_G = 0: the rise there is the maximum.
+  EXPECT_NEAR(s.apex, s.takeoff + s.takeoff_com_velocity / 9.81, 1e-8);
+}
+
+TEST(Simulation, PostImpactConditions) {
+  for (const Event& e : paper_run().result.events) {
+    if (e.name != "touchdown") continue;
+    EXPECT_EQ(e.after.qd[4], 0.0);               // ẏ⁺ = 0
+    EXPECT_NEAR(e.after.G.dx, 0.0, 1e-9);        // ẋ_G⁺ = 0
+    EXPECT_LT(e.before.qd[4], 0.0);              // it was falling
+    EXPECT_GT(paper_run().result.summary.I_Ry, 0.0);
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(e.before.q[k], e.after.q[k]);  // α does not jump
+    EXPECT_NEAR(e.before.q[4], 0.0, 1e-12);     // located on the ground
+    // Linear momentum: M (ẏ_G⁺ − ẏ_G⁻) = I_Ry.
+    EXPECT_NEAR(75.0 * (e.after.G.dy - e.before.G.dy), paper_run().result.summary.I_Ry, 1e-9);
+    return;
+  }
+  FAIL() << "no touchdown event";
+}
+
+TEST(Simulation, PowerBalanceResidualIsRoundOff) {
+  EXPECT_LT(paper_run().result.summary.power_balance_max_rel_residual, 1e-9);
+}
+
+// Integrated energy balance between samples of a smooth stretch of each phase:
+// Δ(T + V + V_s) = ∫ (Γb_act φ̇b + Γc_act φ̇c) dt (springs store, drives supply), trapezoid rule.
+TEST(Simulation, IntegratedEnergyBalanceInEachPhase) {
+  for (double k : {0.0, 75.0}) {
+    Params p;
+    p.sim.sample_rate = 20000;
+    p.springs = SpringParams{k, 0.6 * k};
+    const JumpRun r = run(p);
+    ASSERT_EQ(r.result.status, Status::ok);
+    std::map<Phase, double> worst;
+    double last_switch = 0.0;
+    for (std::size_t i = 1; i < r.samples.size(); ++i) {
+      const Sample& a = r.samples[i - 1];
+      const Sample& b = r.samples[i];
+      if (a.phase != b.phase) last_switch = b.t;
+      // Skip switches, event rows and the first 2 ms after a switch: there the stiff PD makes
+      // power transients of MW with µs time constants that no 50 µs quadrature resolves (the
+      // pointwise residual in PowerBalanceResidualIsRoundOff covers those instants).
+      if (a.phase != b.phase || b.t - a.t < 1e-5 || a.t < last_switch + 2e-3) continue;
+      const double dE = (b.T + b.V + b.V_s) - (a.T + a.V + a.V_s);
+      const double work = 0.5 * (a.P_b + a.P_c + b.P_b + b.P_c) * (b.t - a.t);
+      worst[a.phase] = std::max(worst[a.phase], std::abs(dE - work));
+    }
+    for (Phase ph : {Phase::crouch, Phase::thrust, Phase::flight_ascent, Phase::flight_descent,
+                     Phase::straighten}) {
+      ASSERT_TRUE(worst.count(ph)) << phase_name(ph);
+      // Trapezoid error on 50 µs steps; T+V ~ 760 J.
+      EXPECT_LT(worst[ph], 2e-3) << phase_name(ph) << " k = " << k;
+    }
+  }
+}
+
+TEST(Simulation, EnergyByPhaseSumsToTotal) {
+  const Summary& s = paper_run().result.summary;
+  double sum = s.W_impact;
+  for (double w : s.W_by_phase) sum += w;
+  EXPECT_NEAR(sum, s.W_total, 1e-9 * s.W_total);
+  EXPECT_GT(s.W_impact, 0.0);
+  // The thrust consumes most (Section 3).
+  EXPECT_GT(s.W_by_phase[1], s.W_by_phase[0]);
+  EXPECT_GT(s.W_by_phase[1], s.W_impact);
+}
+
+TEST(Simulation, EnergyIsMonotone) {
+  double prev = -1.0;
+  for (const Sample& s : paper_run().samples) {
+    EXPECT_GE(s.W, prev);
+    prev = s.W;
+  }
+}
+
+// x_G ≡ 0 and H_G ≡ 0 leave one shape (α1, α2, α3) for each knee angle: the crouch and the
+// flight pass through the same configurations.
+TEST(Simulation, ShapeIsTheSameFunctionOfKneeAngle) {
+  std::vector<const Sample*> crouch;
+  for (const Sample& s : fine_run().samples)
+    if (s.phase == Phase::crouch) crouch.push_back(&s);
+  int compared = 0;
+  double worst = 0.0;
+  for (const Sample& f : fine_run().samples) {
+    if (phase_contact(f.phase) != Contact::flight) continue;
+    for (std::size_t i = 1; i < crouch.size(); ++i) {
+      const Sample& a = *crouch[i - 1];
+      const Sample& b = *crouch[i];
+      if ((a.phi_b - f.phi_b) * (b.phi_b - f.phi_b) > 0 || a.phi_b == b.phi_b) continue;
+      const double w = (f.phi_b - a.phi_b) / (b.phi_b - a.phi_b);
+      for (int k = 0; k < 3; ++k)
+        worst = std::max(worst, std::abs(f.q[k] - (a.q[k] + w * (b.q[k] - a.q[k]))));
+      ++compared;
+      break;
+    }
+  }
+  EXPECT_GT(compared, 1000);
+  EXPECT_LT(worst, 1e-6);  // rad
+}
+
+// Event times converge as the tolerance tightens.
+TEST(Simulation, EventTimesConvergeWithTolerance) {
+  auto times = [](double rtol) {
+    Params p;
+    p.sim.rtol = rtol;
+    p.sim.atol = rtol * 1e-2;
+    const Summary s = simulate(p).summary;
+    return std::array<double, 4>{s.thrust_start, s.takeoff, s.apex, s.touchdown};
+  };
+  const auto ref = times(1e-12);
+  auto err = [&](double rtol) {
+    const auto t = times(rtol);
+    double e = 0;
+    for (int i = 0; i < 4; ++i) e = std::max(e, std::abs(t[i] - ref[i]));
+    return e;
+  };
+  const double e4 = err(1e-4), e7 = err(1e-7), e10 = err(1e-10);
+  EXPECT_LT(e7, e4);
+  EXPECT_LT(e10, e7);
+  EXPECT_LT(e10, 1e-8);
+}
+
+TEST(Simulation, SummaryDoesNotDependOnSampling) {
+  Params p;
+  p.sim.sample_rate = 250;
+  const Result a = simulate(p, [](const Sample&) {});
+  const Result b = simulate(Params{});
+  EXPECT_EQ(a.summary.max_com_rise, b.summary.max_com_rise);
+  EXPECT_EQ(a.summary.W_total, b.summary.W_total);
+  EXPECT_EQ(a.summary.touchdown, b.summary.touchdown);
+}
+
+TEST(Simulation, DeterministicTimeSeries) {
+  auto csv = [] {
+    fmt::memory_buffer b;
+    simulate(Params{}, [&](const Sample& s) { append_timeseries_row(b, s); });
+    return fmt::to_string(b);
+  };
+  const std::string a = csv(), b = csv();
+  EXPECT_EQ(a, b);
+  EXPECT_GT(a.size(), 100000u);
+}
+
+TEST(Simulation, SamplesAreInTimeOrderAtTheSampleRate) {
+  const auto& s = paper_run().samples;
+  int on_grid = 0;
+  for (std::size_t i = 1; i < s.size(); ++i) {
+    EXPECT_GE(s[i].t, s[i - 1].t);
+    const double k = s[i].t * 1000.0;
+    if (std::abs(k - std::round(k)) < 1e-9) ++on_grid;
+  }
+  EXPECT_EQ(on_grid, 1800);  // t = 0.001 … 1.8
+}
+
+TEST(Simulation, UnilateralContactLetsTheBipedHopAgain) {
+  Params p;
+  p.control.thrust_torque = 600.0;  // R_y < 0 after touchdown when held down
+  p.sim.contact = ContactModel::unilateral;
+  const Result r = simulate(p);
+  ASSERT_EQ(r.status, Status::ok) << r.message;
+  EXPECT_GE(r.summary.touchdowns, 2);
+  bool liftoff = false;
+  for (const Event& e : r.events) liftoff |= e.name == "liftoff";
+  EXPECT_TRUE(liftoff);
+  EXPECT_TRUE(r.warnings.empty());
+}
+
+}  // namespace
+}  // namespace jumpsim
