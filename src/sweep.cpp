@@ -1,1 +1,294 @@
-// Placeholder: written by the sweep/design-search work (issue 3).
+#include "sweep.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <exception>
+#include <map>
+#include <mutex>
+#include <thread>
+
+#include "metrics.hpp"
+
+namespace jumpsim {
+
+namespace {
+
+std::string trim(std::string_view s) {
+  const auto b = s.find_first_not_of(" \t\r\n");
+  if (b == std::string_view::npos) return "";
+  const auto e = s.find_last_not_of(" \t\r\n");
+  return std::string(s.substr(b, e - b + 1));
+}
+
+// Decimal, finite, the whole field (no hex, no nan/inf), like config values.
+bool parse_decimal(std::string_view text, double& out) {
+  const std::string s = trim(text);
+  if (s.empty()) return false;
+  for (char c : s)
+    if (!((c >= '0' && c <= '9') || c == '.' || c == 'e' || c == 'E' || c == '+' || c == '-'))
+      return false;
+  const char* b = s.data();
+  const char* e = s.data() + s.size();
+  if (*b == '+') ++b;
+  const auto r = std::from_chars(b, e, out);
+  return r.ec == std::errc() && r.ptr == e && std::isfinite(out);
+}
+
+std::vector<std::string> split(std::string_view s, char sep) {
+  std::vector<std::string> out;
+  std::size_t b = 0;
+  for (;;) {
+    const auto e = s.find(sep, b);
+    out.emplace_back(s.substr(b, e == std::string_view::npos ? std::string_view::npos : e - b));
+    if (e == std::string_view::npos) break;
+    b = e + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+GridError::GridError(std::string spec, std::string key, const std::string& why)
+    : std::invalid_argument(key.empty() ? "--grid '" + spec + "': " + why
+                                        : "--grid '" + spec + "': " + key + ": " + why),
+      spec_(std::move(spec)),
+      key_(std::move(key)),
+      why_(why) {}
+
+std::vector<double> range_values(double start, double stop, double step, std::size_t max_count) {
+  if (!(std::isfinite(start) && std::isfinite(stop) && std::isfinite(step)))
+    throw std::invalid_argument("start, stop and step must be finite");
+  if (step == 0) throw std::invalid_argument("step must not be 0");
+  // Number of whole steps from start to stop; stop counts when within 1e-9 of a step.
+  const double ratio = (stop - start) / step;
+  if (ratio < -1e-9)
+    throw std::invalid_argument(step > 0 ? "stop is below start for a positive step"
+                                         : "stop is above start for a negative step");
+  const double whole = std::floor(ratio + 1e-9);
+  if (!(whole + 1 <= static_cast<double>(max_count)))
+    throw std::invalid_argument("more than " + std::to_string(max_count) + " values");
+  const auto n = static_cast<std::size_t>(whole) + 1;
+  std::vector<double> v(n);
+  for (std::size_t i = 0; i < n; ++i) v[i] = start + static_cast<double>(i) * step;
+  return v;
+}
+
+GridAxis parse_grid_axis(std::string_view spec_view) {
+  const std::string spec(spec_view);
+  const auto eq = spec.find('=');
+  if (eq == std::string::npos)
+    throw GridError(spec, "", "expected KEY=start:stop:step or KEY=v1,v2,...");
+  GridAxis axis;
+  axis.key = trim(std::string_view(spec).substr(0, eq));
+  if (axis.key.empty()) throw GridError(spec, "", "missing key before '='");
+  const std::string rhs = trim(std::string_view(spec).substr(eq + 1));
+  if (rhs.empty()) throw GridError(spec, axis.key, "missing values after '='");
+  const bool is_range = rhs.find(':') != std::string::npos;
+  if (is_range && rhs.find(',') != std::string::npos)
+    throw GridError(spec, axis.key, "use either start:stop:step or a comma list, not both");
+  if (is_range) {
+    const auto parts = split(rhs, ':');
+    if (parts.size() != 3)
+      throw GridError(spec, axis.key,
+                      "a range needs exactly start:stop:step (got " +
+                          std::to_string(parts.size()) + " fields)");
+    double v[3];
+    const char* names[3] = {"start", "stop", "step"};
+    for (int i = 0; i < 3; ++i)
+      if (!parse_decimal(parts[i], v[i]))
+        throw GridError(spec, axis.key,
+                        std::string(names[i]) + " '" + trim(parts[i]) +
+                            "' is not a finite decimal number");
+    try {
+      axis.values = range_values(v[0], v[1], v[2]);
+    } catch (const std::invalid_argument& e) {
+      throw GridError(spec, axis.key, e.what());
+    }
+  } else {
+    for (const std::string& f : split(rhs, ',')) {
+      double x = 0;
+      if (!parse_decimal(f, x))
+        throw GridError(spec, axis.key,
+                        f.find_first_not_of(" \t") == std::string::npos
+                            ? std::string("empty value in the list")
+                            : "'" + trim(f) + "' is not a finite decimal number");
+      axis.values.push_back(x);
+    }
+  }
+  return axis;
+}
+
+std::size_t Grid::size() const {
+  std::size_t n = 1;
+  for (const GridAxis& a : axes) n *= a.values.size();
+  return n;
+}
+
+std::vector<std::size_t> Grid::coordinates(std::size_t index) const {
+  std::vector<std::size_t> c(axes.size());
+  // Last axis fastest.
+  for (std::size_t k = axes.size(); k-- > 0;) {
+    const std::size_t n = axes[k].values.size();
+    c[k] = index % n;
+    index /= n;
+  }
+  return c;
+}
+
+std::vector<double> Grid::point(std::size_t index) const {
+  const auto c = coordinates(index);
+  std::vector<double> v(axes.size());
+  for (std::size_t k = 0; k < axes.size(); ++k) v[k] = axes[k].values[c[k]];
+  return v;
+}
+
+Grid parse_grid(const std::vector<std::string>& specs, std::size_t max_points) {
+  Grid g;
+  double points = 1;
+  for (const std::string& s : specs) {
+    GridAxis a = parse_grid_axis(s);
+    for (const GridAxis& b : g.axes)
+      if (b.key == a.key) throw GridError(s, a.key, "this key already has an axis");
+    points *= static_cast<double>(a.values.size());
+    if (points > static_cast<double>(max_points))
+      throw GridError(s, a.key,
+                      "the grid would have more than " + std::to_string(max_points) + " points");
+    g.axes.push_back(std::move(a));
+  }
+  return g;
+}
+
+PointOutcome outcome_of(const Result& r) {
+  PointOutcome o;
+  o.status = std::string(status_name(r.status));
+  o.message = r.message;
+  for (const std::string& w : r.warnings) {
+    if (!o.message.empty()) o.message += "; ";
+    o.message += "warning: " + w;
+  }
+  o.metrics.reserve(metrics().size());
+  for (const Metric& m : metrics()) o.metrics.push_back(m.get(r));
+  return o;
+}
+
+PointOutcome failed_outcome(std::string status, std::string message) {
+  PointOutcome o;
+  o.status = std::move(status);
+  o.message = std::move(message);
+  o.metrics.assign(metrics().size(), NAN);
+  return o;
+}
+
+std::size_t shard_size(std::size_t total, std::size_t k, std::size_t n) {
+  return k < total ? (total - k + n - 1) / n : 0;
+}
+
+void run_ordered(std::size_t count, const PoolOptions& options,
+                 const std::function<PointOutcome(std::size_t)>& evaluate,
+                 const std::function<void(std::size_t, PointOutcome&&)>& consume,
+                 const std::function<void(const SweepProgress&)>& progress) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  unsigned threads = options.threads ? options.threads : std::thread::hardware_concurrency();
+  if (threads == 0) threads = 1;
+  if (count < threads) threads = static_cast<unsigned>(std::max<std::size_t>(count, 1));
+  const std::size_t window = options.window ? options.window : 4 * std::size_t(threads) + 4;
+
+  std::atomic<std::size_t> next_job{0};
+  std::mutex mu;
+  std::condition_variable ready;    // an outcome arrived, or a worker failed
+  std::condition_variable advanced; // the consumer moved on, or stop
+  std::map<std::size_t, PointOutcome> buffer;  // finished jobs not yet consumed (≤ window)
+  std::size_t consumed = 0;
+  bool stop = false;
+  std::exception_ptr failure;
+
+  auto worker = [&] {
+    for (;;) {
+      const std::size_t job = next_job.fetch_add(1);
+      if (job >= count) return;
+      {
+        // Stay within `window` of the consumer. The worker holding job == consumed never waits,
+        // so this cannot deadlock.
+        std::unique_lock lk(mu);
+        advanced.wait(lk, [&] { return stop || job < consumed + window; });
+        if (stop) return;
+      }
+      PointOutcome o;
+      try {
+        o = evaluate(job);
+      } catch (...) {
+        std::lock_guard lk(mu);
+        if (!failure) failure = std::current_exception();
+        stop = true;
+        ready.notify_all();
+        advanced.notify_all();
+        return;
+      }
+      std::lock_guard lk(mu);
+      buffer.emplace(job, std::move(o));
+      ready.notify_all();
+    }
+  };
+
+  std::vector<std::thread> pool;
+  pool.reserve(threads);
+  for (unsigned i = 0; i < threads; ++i) pool.emplace_back(worker);
+
+  auto last_progress = Clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  try {
+    while (consumed < count) {
+      PointOutcome o;
+      {
+        std::unique_lock lk(mu);
+        const auto interval = std::chrono::duration<double>(options.progress_interval_s);
+        while (!stop && (buffer.empty() || buffer.begin()->first != consumed)) {
+          if (progress) {
+            ready.wait_for(lk, interval);
+            if (Clock::now() - last_progress >= interval) {
+              lk.unlock();
+              progress({consumed, count, elapsed()});
+              last_progress = Clock::now();
+              lk.lock();
+            }
+          } else {
+            ready.wait(lk);
+          }
+        }
+        if (stop) break;
+        o = std::move(buffer.begin()->second);
+        buffer.erase(buffer.begin());
+      }
+      consume(consumed, std::move(o));
+      {
+        std::lock_guard lk(mu);
+        ++consumed;
+      }
+      advanced.notify_all();
+      if (progress && (consumed == count ||
+                       Clock::now() - last_progress >=
+                           std::chrono::duration<double>(options.progress_interval_s))) {
+        progress({consumed, count, elapsed()});
+        last_progress = Clock::now();
+      }
+    }
+  } catch (...) {
+    std::lock_guard lk(mu);
+    if (!failure) failure = std::current_exception();
+    stop = true;
+  }
+  {
+    std::lock_guard lk(mu);
+    if (failure) stop = true;
+  }
+  advanced.notify_all();
+  for (std::thread& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
+}  // namespace jumpsim
