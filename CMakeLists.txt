@@ -49,7 +49,7 @@ add_library(jumpsim_core
 # odeint's rosenbrock4 (uBLAS) does not compile as C++20 with Boost 1.74: its own C++17 objects.
 add_library(jumpsim_rosenbrock OBJECT src/stepper_rosenbrock.cpp)
 set_target_properties(jumpsim_rosenbrock PROPERTIES CXX_STANDARD 17 POSITION_INDEPENDENT_CODE ON)
-target_link_libraries(jumpsim_rosenbrock PRIVATE Boost::headers jumpsim_warnings)
+target_link_libraries(jumpsim_rosenbrock PRIVATE Eigen3::Eigen Boost::headers jumpsim_warnings)
 target_sources(jumpsim_core PRIVATE $<TARGET_OBJECTS:jumpsim_rosenbrock>)
 target_include_directories(jumpsim_core PUBLIC src)
 target_link_libraries(jumpsim_core PUBLIC Eigen3::Eigen Boost::headers PRIVATE jumpsim_warnings)

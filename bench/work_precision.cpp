@@ -59,7 +59,8 @@ int main(int argc, char** argv) {
 
   const std::vector<Integ> integs = {{"dopri5", Integrator::dopri5},
                                      {"bulirsch_stoer", Integrator::bulirsch_stoer},
-                                     {"rosenbrock4", Integrator::rosenbrock4}};
+                                     {"rosenbrock4", Integrator::rosenbrock4},
+                                     {"rosenbrock4_eigen", Integrator::rosenbrock4_eigen}};
   std::FILE* f = std::fopen(out.c_str(), "w");
   if (!f) {
     std::perror(out.c_str());

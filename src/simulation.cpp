@@ -17,6 +17,7 @@
 #include "dynamics.hpp"
 #include "energy.hpp"
 #include "impact.hpp"
+#include "stepper_rosenbrock.hpp"
 
 namespace jumpsim {
 
@@ -618,6 +619,31 @@ class Runner {
       ++self->rhs_evals_;
       state_derivative(self->ctx_, x, dxdt);
     }
+    // Raw-pointer forms for the implicit stepper (stepper_rosenbrock.hpp).
+    void rhs(const double* xp, double* fp) {
+      State x, f;
+      std::copy(xp, xp + x.size(), x.begin());
+      (*this)(x, f, 0.0);
+      std::copy(f.begin(), f.end(), fp);
+    }
+    // ∂f/∂x, 11×11 row-major. Rows of q are exact (q̇ → q, and ẏ → y in flight); the rows of q̈ and
+    // Ẇ by forward differences in the only columns they depend on: α (0..2) and α̇ (5..7). D, h and
+    // the torques do not depend on x, y, ẋ, ẏ or W.
+    void jacobian(const double* xp, double* J) {
+      State x, f0, f1;
+      std::copy(xp, xp + x.size(), x.begin());
+      (*this)(x, f0, 0.0);
+      std::fill(J, J + 121, 0.0);
+      for (int i = 0; i < 3; ++i) J[11 * i + 5 + i] = 1.0;
+      if (phase_contact(self->ctx_.phase) == Contact::flight) J[11 * 4 + 9] = 1.0;
+      for (int j : {0, 1, 2, 5, 6, 7}) {
+        State xh = x;
+        xh[j] += 1.5e-8 * std::max(1.0, std::abs(x[j]));
+        const double h = xh[j] - x[j];
+        (*this)(xh, f1, 0.0);
+        for (int i = 5; i < 11; ++i) J[11 * i + j] = (f1[i] - f0[i]) / h;
+      }
+    }
   };
 
   const Params& params_;
@@ -653,8 +679,15 @@ Result simulate(const Params& params, const SampleSink& sink) {
       Runner<Stepper> r(params, Stepper(o.atol, o.rtol, 1.0, 1.0, o.max_step), sink);
       return r.run();
     }
-    case Integrator::rosenbrock4:
-      throw std::invalid_argument("simulation.integrator = rosenbrock4 is not available yet");
+    case Integrator::rosenbrock4: {
+      Runner<Rosenbrock4Stepper> r(params, Rosenbrock4Stepper(o.atol, o.rtol, o.max_step), sink);
+      return r.run();
+    }
+    case Integrator::rosenbrock4_eigen: {
+      using Stepper = Rosenbrock4Fixed<std::tuple_size_v<State>>;
+      Runner<Stepper> r(params, Stepper(o.atol, o.rtol, o.max_step), sink);
+      return r.run();
+    }
     case Integrator::dopri5:
     default: {
       auto stepper =

@@ -17,7 +17,8 @@ namespace jumpsim {
 enum class Integrator {
   dopri5,          // Dormand–Prince 5(4), dense output (explicit)
   bulirsch_stoer,  // extrapolation, dense output (explicit)
-  rosenbrock4,     // Kaps–Rentrop 4(3), L-stable linearly implicit, dense output
+  rosenbrock4,     // Kaps–Rentrop 4(3), linearly implicit (stiff), dense output: odeint/uBLAS
+  rosenbrock4_eigen,  // the same method and controller on fixed-size Eigen types (no heap)
 };
 enum class ContactModel {
   bilateral,   // feet stay down after touchdown to t_end; R_y < 0 is reported as a warning

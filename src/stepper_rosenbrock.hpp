@@ -1,0 +1,207 @@
+// odeint's rosenbrock4 (Kaps–Rentrop 4(3), L-stable, linearly implicit) with step-size control and
+// dense output, behind a boundary that keeps uBLAS out of the C++20 code: odeint's rosenbrock4 does
+// not compile as C++20 with Boost 1.74, so stepper_rosenbrock.cpp is built as C++17 on its own.
+//
+// The interface is the one Runner in simulation.cpp uses for odeint's dense-output steppers
+// (initialize, do_step, current_state, calc_state), over the same 11-entry state. The system passed
+// to do_step (through std::ref) provides
+//   void rhs(const double* x, double* dxdt);       // f(x), 11 entries
+//   void jacobian(const double* x, double* J);     // ∂f/∂x, 11×11 row-major
+// The system is autonomous within a phase (∂f/∂t = 0).
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/LU>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <utility>
+
+namespace jumpsim {
+
+class Rosenbrock4Stepper {
+ public:
+  using Vector = std::array<double, 11>;
+
+  Rosenbrock4Stepper(double atol, double rtol, double max_dt);
+  ~Rosenbrock4Stepper();
+  Rosenbrock4Stepper(Rosenbrock4Stepper&&) noexcept;
+  Rosenbrock4Stepper& operator=(Rosenbrock4Stepper&&) noexcept;
+
+  void initialize(const Vector& x, double t, double dt);
+
+  // One accepted step; returns (t_old, t_new).
+  template <class System>
+  std::pair<double, double> do_step(std::reference_wrapper<System> sys) {
+    const Callbacks cb{&sys.get(),
+                       [](void* s, const double* x, double* f) { static_cast<System*>(s)->rhs(x, f); },
+                       [](void* s, const double* x, double* J) {
+                         static_cast<System*>(s)->jacobian(x, J);
+                       }};
+    return step(cb);
+  }
+
+  const Vector& current_state() const { return current_; }
+  // The dense output between the last two step ends, t in [t_old, t_new].
+  void calc_state(double t, Vector& x) const;
+
+  struct Callbacks {
+    void* self;
+    void (*rhs)(void*, const double*, double*);
+    void (*jacobian)(void*, const double*, double*);
+  };
+
+ private:
+  std::pair<double, double> step(const Callbacks& cb);
+
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  Vector current_{};
+};
+
+// The same method and step-size controller as odeint's rosenbrock4 / rosenbrock4_controller /
+// rosenbrock4_dense_output (coefficients and formulas copied from Boost 1.74), on fixed-size Eigen
+// types: no heap, an N×N PartialPivLU, and the Jacobian computed once per step (reused when a try
+// is rejected, since x does not change). Same interface as Rosenbrock4Stepper.
+template <int N>
+class Rosenbrock4Fixed {
+ public:
+  using Vector = std::array<double, N>;
+
+  Rosenbrock4Fixed(double atol, double rtol, double max_dt)
+      : atol_(atol), rtol_(rtol), max_dt_(max_dt) {}
+
+  void initialize(const Vector& x, double t, double dt) {
+    x_ = V::Map(x.data());
+    t_ = t;
+    dt_ = dt;
+    first_step_ = true;
+    last_rejected_ = false;
+    current_ = x;
+  }
+
+  template <class System>
+  std::pair<double, double> do_step(std::reference_wrapper<System> sys) {
+    System& s = sys.get();
+    x_old_ = x_;
+    t_old_ = t_;
+    V f0;
+    s.rhs(x_.data(), f0.data());
+    RowMat J;
+    s.jacobian(x_.data(), J.data());
+    V xnew, xerr;
+    for (int fails = 0;; ++fails) {
+      if (fails > 500) throw std::runtime_error("rosenbrock4: step size adjustment failed");
+      if (max_dt_ > 0 && dt_ > max_dt_) dt_ = max_dt_;
+      const double dt = dt_;
+      if (try_step(s, f0, J, dt, xnew, xerr)) break;
+    }
+    x_ = xnew;
+    V::Map(current_.data()) = x_;
+    return {t_old_, t_};
+  }
+
+  const Vector& current_state() const { return current_; }
+
+  void calc_state(double t, Vector& out) const {
+    const double s = (t - t_old_) / (t_ - t_old_), s1 = 1.0 - s;
+    V::Map(out.data()) = x_old_ * s1 + s * (x_ + s1 * (cont3_ + s * cont4_));
+  }
+
+ private:
+  using V = Eigen::Matrix<double, N, 1>;
+  using RowMat = Eigen::Matrix<double, N, N, Eigen::RowMajor>;
+
+  // One try of size dt from x_; on success advances t_, sets the next dt_ and the dense output.
+  template <class System>
+  bool try_step(System& s, const V& f0, const RowMat& J, double dt, V& xnew, V& xerr) {
+    // Kaps–Rentrop coefficients of odeint's default_rosenbrock_coefficients (Boost 1.74).
+    constexpr double gamma = 0.25;
+    constexpr double c21 = -0.5668800000000000e+01, a21 = 0.1544000000000000e+01;
+    constexpr double c31 = -0.2430093356833875e+01, c32 = -0.2063599157091915e+00;
+    constexpr double a31 = 0.9466785280815826e+00, a32 = 0.2557011698983284e+00;
+    constexpr double c41 = -0.1073529058151375e+00, c42 = -0.9594562251023355e+01,
+                     c43 = -0.2047028614809616e+02;
+    constexpr double a41 = 0.3314825187068521e+01, a42 = 0.2896124015972201e+01,
+                     a43 = 0.9986419139977817e+00;
+    constexpr double c51 = 0.7496443313967647e+01, c52 = -0.1024680431464352e+02,
+                     c53 = -0.3399990352819905e+02, c54 = 0.1170890893206160e+02;
+    constexpr double a51 = 0.1221224509226641e+01, a52 = 0.6019134481288629e+01,
+                     a53 = 0.1253708332932087e+02, a54 = -0.6878860361058950e+00;
+    constexpr double c61 = 0.8083246795921522e+01, c62 = -0.7981132988064893e+01,
+                     c63 = -0.3152159432874371e+02, c64 = 0.1631930543123136e+02,
+                     c65 = -0.6058818238834054e+01;
+    constexpr double d21 = 0.1012623508344586e+02, d22 = -0.7487995877610167e+01,
+                     d23 = -0.3480091861555747e+02, d24 = -0.7992771707568823e+01,
+                     d25 = 0.1025137723295662e+01;
+    constexpr double d31 = -0.6762803392801253e+00, d32 = 0.6087714651680015e+01,
+                     d33 = 0.1643084320892478e+02, d34 = 0.2476722511418386e+02,
+                     d35 = -0.6594389125716872e+01;
+    // The system is autonomous: ∂f/∂t = 0, so the d_i dt ∂f/∂t terms vanish.
+    Eigen::Matrix<double, N, N> A = -J;
+    A.diagonal().array() += 1.0 / (gamma * dt);
+    const Eigen::PartialPivLU<Eigen::Matrix<double, N, N>> lu(A);
+    V f, xt;
+    const V g1 = lu.solve(f0);
+    xt = x_ + a21 * g1;
+    s.rhs(xt.data(), f.data());
+    const V g2 = lu.solve(V(f + (c21 / dt) * g1));
+    xt = x_ + a31 * g1 + a32 * g2;
+    s.rhs(xt.data(), f.data());
+    const V g3 = lu.solve(V(f + (c31 * g1 + c32 * g2) / dt));
+    xt = x_ + a41 * g1 + a42 * g2 + a43 * g3;
+    s.rhs(xt.data(), f.data());
+    const V g4 = lu.solve(V(f + (c41 * g1 + c42 * g2 + c43 * g3) / dt));
+    xt = x_ + a51 * g1 + a52 * g2 + a53 * g3 + a54 * g4;
+    s.rhs(xt.data(), f.data());
+    const V g5 = lu.solve(V(f + (c51 * g1 + c52 * g2 + c53 * g3 + c54 * g4) / dt));
+    xt += g5;
+    s.rhs(xt.data(), f.data());
+    xerr = lu.solve(V(f + (c61 * g1 + c62 * g2 + c63 * g3 + c64 * g4 + c65 * g5) / dt));
+    xnew = xt + xerr;
+
+    // Error norm and step-size control of rosenbrock4_controller.
+    double err = 0.0;
+    for (int i = 0; i < N; ++i) {
+      const double sk = atol_ + rtol_ * std::max(std::abs(x_[i]), std::abs(xnew[i]));
+      err += xerr[i] * xerr[i] / (sk * sk);
+    }
+    err = std::sqrt(err / N);
+    constexpr double safe = 0.9, fac1 = 5.0, fac2 = 1.0 / 6.0;
+    double fac = std::max(fac2, std::min(fac1, std::pow(err, 0.25) / safe));
+    double dt_new = dt / fac;
+    if (!(err <= 1.0)) {
+      dt_ = dt_new;
+      last_rejected_ = true;
+      return false;
+    }
+    if (first_step_) {
+      first_step_ = false;
+    } else {
+      double fac_pred = (dt_old_ / dt) * std::pow(err * err / err_old_, 0.25) / safe;
+      fac_pred = std::max(fac2, std::min(fac1, fac_pred));
+      fac = std::max(fac, fac_pred);
+      dt_new = dt / fac;
+    }
+    dt_old_ = dt;
+    err_old_ = std::max(0.01, err);
+    if (last_rejected_) dt_new = std::min(dt_new, dt);
+    t_ += dt;
+    dt_ = max_dt_ > 0 ? std::min(max_dt_, dt_new) : dt_new;
+    last_rejected_ = false;
+    cont3_ = d21 * g1 + d22 * g2 + d23 * g3 + d24 * g4 + d25 * g5;
+    cont4_ = d31 * g1 + d32 * g2 + d33 * g3 + d34 * g4 + d35 * g5;
+    return true;
+  }
+
+  double atol_, rtol_, max_dt_;
+  V x_ = V::Zero(), x_old_ = V::Zero(), cont3_ = V::Zero(), cont4_ = V::Zero();
+  double t_ = 0, t_old_ = 0, dt_ = 0, dt_old_ = 0, err_old_ = 1;
+  bool first_step_ = true, last_rejected_ = false;
+  Vector current_{};
+};
+
+}  // namespace jumpsim
