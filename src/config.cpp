@@ -1,5 +1,6 @@
 #include "config.hpp"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -409,6 +410,57 @@ void apply_overrides(Params& p, const std::vector<std::string>& overrides,
   }
 }
 
+// Counts the documents of a YAML stream and whether each has content (anything but one null).
+class DocumentCounter : public YAML::EventHandler {
+ public:
+  std::vector<bool> has_content;
+  void OnDocumentStart(const YAML::Mark&) override { has_content.push_back(false); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override { mark(); }
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    mark();
+  }
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    mark();
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    mark();
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void mark() {
+    if (!has_content.empty()) has_content.back() = true;
+  }
+};
+
+// yaml-cpp's Load silently drops every document after the first, and its LoadAll never ends on a
+// stray top-level ',' (it yields empty documents forever): count the documents with a bound.
+void check_single_document(const std::string& yaml, const std::string& source) {
+  constexpr int kMaxDocuments = 16;
+  std::istringstream in(yaml);
+  YAML::Parser parser(in);
+  DocumentCounter counter;
+  int docs = 0;
+  while (parser.HandleNextDocument(counter))
+    if (++docs > kMaxDocuments)
+      throw ConfigError(source, "", "",
+                        "YAML syntax error: unexpected content outside any mapping (a stray ',' "
+                        "or flow indicator?)");
+  const auto extra = std::count(counter.has_content.begin() + (docs > 0 ? 1 : 0),
+                                counter.has_content.end(), true);
+  if (extra > 0)
+    throw ConfigError(source, "", "",
+                      fmt::format("{} YAML documents with content (separated by ---): expected "
+                                  "one",
+                                  extra + 1));
+}
+
 // Rechecks one number against its range (validate() on Params built in code).
 void check_range(const Params& p, const Entry& e, const std::string& source) {
   if (e.spec.kind == KeyKind::choice) return;
@@ -479,15 +531,22 @@ std::optional<std::string> suggest_key(std::string_view wrong) {
   std::size_t best_d = std::numeric_limits<std::size_t>::max();
   for (const std::string& c : cands) {
     const auto [cparent, cleaf] = split(c);
-    std::size_t d = edit_distance(wrong, c);
-    if (cparent != wparent) d = std::min(d, edit_distance(wleaf, cleaf) + 2);
+    // Each comparison counts only within its own limit: about one edit in four characters.
+    std::size_t d = std::numeric_limits<std::size_t>::max();
+    if (const std::size_t df = edit_distance(wrong, c);
+        df <= std::max<std::size_t>(2, wrong.size() / 4))
+      d = df;
+    if (cparent != wparent) {
+      if (const std::size_t dl = edit_distance(wleaf, cleaf);
+          dl <= std::max<std::size_t>(1, wleaf.size() / 4))
+        d = std::min(d, dl + 2);
+    }
     if (d < best_d) {
       best_d = d;
       best = c;
     }
   }
-  const std::size_t limit = std::max<std::size_t>(2, wrong.size() / 4);
-  if (best && best_d > 0 && best_d <= limit) return best;
+  if (best && best_d > 0) return best;
   return std::nullopt;
 }
 
@@ -552,6 +611,7 @@ Params load_config_string(const std::string& yaml, const std::string& source,
   Params p;
   YAML::Node root;
   try {
+    check_single_document(yaml, source);
     root = YAML::Load(yaml);
   } catch (const YAML::Exception& e) {
     throw ConfigError(source, "", "", "YAML syntax error: " + e.msg,

@@ -1,0 +1,2 @@
+control:
+  thrust_torque: 0x12c

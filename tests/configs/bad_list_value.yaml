@@ -1,0 +1,3 @@
+biped:
+  shin:
+    mass: [9.2, 17.2]

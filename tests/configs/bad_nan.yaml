@@ -1,0 +1,2 @@
+simulation:
+  t_end: .nan

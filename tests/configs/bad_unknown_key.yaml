@@ -1,0 +1,3 @@
+# misspelt key: did you mean control.thrust_torque?
+control:
+  thrust_torqe: 600

@@ -1,0 +1,3 @@
+# Only what changes; everything else keeps its default.
+control: {thrust_torque: 600}
+springs:

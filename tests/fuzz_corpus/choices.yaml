@@ -1,0 +1,2 @@
+landing: {contact: unilateral}
+simulation: {integrator: bulirsch_stoer, max_steps: 1e6}

@@ -1,0 +1,2 @@
+biped:
+  shin: {com: 0.6}

@@ -1,0 +1,3 @@
+control:
+  kp: 1
+  kp: 2

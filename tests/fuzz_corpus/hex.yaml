@@ -1,0 +1,2 @@
+control:
+  kp: 0x10

@@ -1,0 +1,1 @@
+control: {kp: 1e999}

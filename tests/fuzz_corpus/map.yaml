@@ -1,0 +1,2 @@
+control:
+  kp: {a: 1}

@@ -1,0 +1,3 @@
+base: &b {kp: 1}
+control:
+  <<: *b

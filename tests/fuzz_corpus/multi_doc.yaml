@@ -1,0 +1,3 @@
+control: {kp: 1}
+---
+control: {kp: 2}

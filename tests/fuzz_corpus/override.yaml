@@ -1,0 +1,3 @@
+control.thrust_torque=600
+control:
+  kp: 1000

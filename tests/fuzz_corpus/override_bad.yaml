@@ -1,0 +1,2 @@
+control.kp.x=5
+simulation: {t_end: 1}

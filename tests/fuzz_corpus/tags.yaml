@@ -1,0 +1,1 @@
+control: {kp: !!float 5, kv: !!str 4}
