@@ -1,6 +1,6 @@
 // Work–precision table: every integrator over rtol = 1e-4 … 1e-12 (atol = rtol / 100) on the paper
 // jump. For each run: steps, RHS evaluations, median CPU time per jump, and the relative error of the
-// summary numbers against a reference run (dopri5, rtol 1e-13, atol 1e-15).
+// summary numbers against a reference run (dopri5, rtol 1e-12, atol 1e-14).
 //
 // usage: work_precision [out.csv] [min_seconds_per_cell]   (default data/work_precision.csv, 0.2)
 #include <algorithm>
@@ -49,8 +49,8 @@ int main(int argc, char** argv) {
 
   Params pref = base;
   pref.sim.integrator = Integrator::dopri5;
-  pref.sim.rtol = 1e-13;
-  pref.sim.atol = 1e-15;
+  pref.sim.rtol = 1e-12;
+  pref.sim.atol = 1e-14;
   const Result ref = simulate(pref);
   if (ref.status != Status::ok) {
     std::fprintf(stderr, "reference run failed: %s\n", ref.message.c_str());
@@ -108,6 +108,6 @@ int main(int argc, char** argv) {
     }
   }
   std::fclose(f);
-  std::printf("\nreference: dopri5 rtol 1e-13 atol 1e-15; atol = rtol/100; written %s\n", out.c_str());
+  std::printf("\nreference: dopri5 rtol 1e-12 atol 1e-14; atol = rtol/100; written %s\n", out.c_str());
   return 0;
 }

@@ -179,7 +179,8 @@ std::vector<Guard> active_guards(const PhaseContext& ctx) {
   return {};
 }
 
-double guard_value(Guard g, const PhaseContext& ctx, const State& x) {
+// `pt`, when given, is solve_point(ctx, x) already computed by the caller.
+double guard_value(Guard g, const PhaseContext& ctx, const State& x, const Point* pt = nullptr) {
   const ControlParams& c = ctx.params->control;
   switch (g) {
     case Guard::floor_off:
@@ -192,7 +193,7 @@ double guard_value(Guard g, const PhaseContext& ctx, const State& x) {
     case Guard::unplanned_takeoff:
     case Guard::takeoff:
     case Guard::liftoff:
-      return solve_point(ctx, x).acc.R_y;
+      return pt ? pt->acc.R_y : solve_point(ctx, x).acc.R_y;
     case Guard::apex:
       return centre_of_mass(*ctx.model, q_of(x), qd_of(x)).dy;
     case Guard::foot_apex:
@@ -222,15 +223,24 @@ bool all_finite(const State& x) {
   return std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); });
 }
 
-// Relative residual of the power balance d(T + V)/dt = Γb φ̇b + Γc φ̇c (numerator and scale).
-// Ḋ comes from central differences of D along q̇, so the check does not use C at all.
-std::pair<double, double> power_residual(const PhaseContext& ctx, const State& x) {
+// Relative residual of the power balance d(T + V)/dt = Γb φ̇b + Γc φ̇c (numerator and scale) at a
+// state whose accelerations are pt.acc. dT/dt = q̇ᵀ D q̈ + ½ q̇ᵀ Ḋ q̇ with D from inertia_matrix and
+// Ḋ its time derivative written out entry by entry (d/dt cos(αi − αj) = −sin(αi − αj)(α̇i − α̇j),
+// d/dt cos αi = −sin αi α̇i, ...): the check uses neither C nor the fast path's formulas.
+std::pair<double, double> power_residual(const PhaseContext& ctx, const State& x, const Point& pt) {
   const Model& m = *ctx.model;
-  const Point pt = solve_point(ctx, x);
   const Vec5 q = q_of(x), qd = qd_of(x);
-  const double eps = 1e-6;
-  const Mat5 Ddot = (inertia_matrix(m, q + eps * qd) - inertia_matrix(m, q - eps * qd)) / (2 * eps);
-  const double dT = qd.dot(inertia_matrix(m, q) * pt.acc.qdd) + 0.5 * qd.dot(Ddot * qd);
+  const double w1 = qd[0], w2 = qd[1], w3 = qd[2], vx = qd[3], vy = qd[4];
+  const double s1 = std::sin(q[0]), s2 = std::sin(q[1]), s3 = std::sin(q[2]);
+  const double c1 = std::cos(q[0]), c2 = std::cos(q[1]), c3 = std::cos(q[2]);
+  const double dd12 = -m.K2 * m.l1 * std::sin(q[0] - q[1]) * (w1 - w2);
+  const double dd13 = -m.K3 * m.l1 * std::sin(q[0] - q[2]) * (w1 - w3);
+  const double dd23 = -m.K3 * m.l2 * std::sin(q[1] - q[2]) * (w2 - w3);
+  // ½ q̇ᵀ Ḋ q̇: the diagonal of D is constant; each off-diagonal pair counts once.
+  const double half_qDdq = dd12 * w1 * w2 + dd13 * w1 * w3 + dd23 * w2 * w3 +
+                           (m.K1 * s1 * w1 * w1 + m.K2 * s2 * w2 * w2 + m.K3 * s3 * w3 * w3) * vx -
+                           (m.K1 * c1 * w1 * w1 + m.K2 * c2 * w2 * w2 + m.K3 * c3 * w3 * w3) * vy;
+  const double dT = qd.dot(inertia_matrix(m, q) * pt.acc.qdd) + half_qDdq;
   const double dV = m.M * m.g * centre_of_mass(m, q, qd).dy;
   const double P = pt.Gamma_b * pt.dphi_b + pt.acc.Gamma_c * pt.dphi_c;
   return {std::abs(dT + dV - P), std::abs(P)};
@@ -355,30 +365,50 @@ class Runner {
     }
   }
 
-  // Inside a support step, looks for an interior extremum of R_y on the dense output.
+  // Inside a support step, looks for an interior extremum of R_y on the dense output: the one-sided
+  // slopes at both ends (and the midpoint, for a pair of extrema) say whether there is one; Brent's
+  // method then finds it. A midpoint test alone misses extrema near the ends of long steps.
   void refine_R_y(double t0, double t1, double R0, double R1) {
     State xs;
     auto R_at = [&](double t) {
       stepper_.calc_state(t, xs);
       return solve_point(ctx_, xs).acc.R_y;
     };
-    const double tm = 0.5 * (t0 + t1);
-    const double Rm = R_at(tm);
+    const double d = 1e-4 * (t1 - t0);
+    const double s0 = R_at(t0 + d) - R0, s1 = R1 - R_at(t1 - d);
+    const double Rm = R_at(0.5 * (t0 + t1));
     const int bits = 40;
-    if (Rm > std::max(R0, R1)) {
+    if ((s0 > 0 && s1 < 0) || Rm > std::max(R0, R1)) {
       auto r = boost::math::tools::brent_find_minima([&](double t) { return -R_at(t); }, t0, t1,
                                                      bits);
       observe_R_y(ctx_.phase, -r.second);
-    } else if (Rm < std::min(R0, R1)) {
+    }
+    if ((s0 < 0 && s1 > 0) || Rm < std::min(R0, R1)) {
       auto r = boost::math::tools::brent_find_minima(R_at, t0, t1, bits);
       observe_R_y(ctx_.phase, r.second);
     }
   }
 
-  void check_invariants(const State& x) {
-    const auto [res, P] = power_residual(ctx_, x);
+  void check_invariants(const State& x, const Point& pt) {
+    const auto [res, P] = power_residual(ctx_, x, pt);
     max_power_res_ = std::max(max_power_res_, res);
     max_power_ = std::max(max_power_, P);
+  }
+
+  // The part of a Sample that observe, check_validity and describe_state read: what a step end
+  // needs (the full evaluate() is kept for events and time-series rows).
+  Sample step_end_sample(double t, const State& x, const Point& pt) const {
+    Sample s;
+    s.t = t;
+    s.phase = ctx_.phase;
+    s.q = q_of(x);
+    s.qd = qd_of(x);
+    s.phi_b = pt.phi_b;
+    s.G = centre_of_mass(model_, s.q, s.qd);
+    s.R_y = pt.acc.R_y;
+    if (phase_contact(ctx_.phase) == Contact::flight)
+      s.H_G = angular_momentum_about_com(model_, s.q, s.qd);
+    return s;
   }
 
   void handle_step(double t0, double t1) {
@@ -390,9 +420,10 @@ class Runner {
     double t_fire = std::numeric_limits<double>::infinity();
     std::array<double, kGuardCount> g1{};
     State xs;
+    const Point pt1 = solve_point(ctx_, x1);
     for (Guard g : guards_) {
       const int gi = static_cast<int>(g);
-      g1[gi] = guard_value(g, ctx_, x1);
+      g1[gi] = guard_value(g, ctx_, x1, &pt1);
       if (!(g0_[gi] > 0.0 && g1[gi] <= 0.0)) continue;
       auto f = [&](double t) {
         stepper_.calc_state(t, xs);
@@ -413,11 +444,11 @@ class Runner {
     const bool hits_end = t1 >= o.t_end && !(fired && t_fire <= o.t_end);
     if (!fired && !hits_end) {
       emit_samples_until(t1, true);
-      const Sample s1 = evaluate(ctx_, t1, x1);
+      const Sample s1 = step_end_sample(t1, x1, pt1);
       if (ctx_.phase == Phase::thrust || ctx_.phase == Phase::straighten)
         refine_R_y(t0, t1, last_R_y_, s1.R_y);
       observe(s1);
-      check_invariants(x1);
+      check_invariants(x1, pt1);
       for (Guard g : guards_) g0_[static_cast<int>(g)] = g1[static_cast<int>(g)];
       last_R_y_ = s1.R_y;
       last_x_ = x1;
@@ -432,7 +463,7 @@ class Runner {
     emit_samples_until(te, false);
     const Sample se = evaluate(ctx_, te, xe);
     observe(se);
-    check_invariants(xe);
+    check_invariants(xe, solve_point(ctx_, xe));
     last_x_ = xe;
     last_t_ = te;
     if (hits_end) {
@@ -466,6 +497,7 @@ class Runner {
     phase_W0_ = x[10];
     record_event(name, t, from, to, before, after);
     emit(after);  // the state is continuous here; only the torques jump
+    observe(after);  // R_y jumps with the torque: its value just after the switch counts too
     restart(x, t);
     last_R_y_ = after.R_y;
   }
