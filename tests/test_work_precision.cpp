@@ -1,0 +1,102 @@
+// Integrators and tolerances: every selectable integrator reproduces the paper jump, event times
+// converge as rtol tightens, and a run is deterministic. No wall-clock assertions.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "simulation.hpp"
+
+namespace jumpsim {
+namespace {
+
+// The paper jump (Params defaults are configs/paper.yaml) with one integrator and tolerance.
+Result run(Integrator integ, double rtol, double atol) {
+  Params p;
+  p.sim.integrator = integ;
+  p.sim.rtol = rtol;
+  p.sim.atol = atol;
+  return simulate(p);
+}
+
+double rel(double a, double b) { return std::abs(a - b) / std::abs(b); }
+
+// Recorded from dopri5 at rtol 1e-8, atol 1e-10 (the committed default before issue 6).
+struct Expected {
+  const char* name;
+  double Summary::*field;
+  double value;
+};
+const Expected kPaper[] = {
+    {"thrust_start", &Summary::thrust_start, 0.711316744153},
+    {"takeoff", &Summary::takeoff, 0.782434226228},
+    {"apex", &Summary::apex, 0.925639185636},
+    {"touchdown", &Summary::touchdown, 1.07932030545},
+    {"max_com_rise", &Summary::max_com_rise, 0.0911509167011},
+    {"R_y_peak", &Summary::R_y_peak, 2449.89175735},
+    {"W_total", &Summary::W_total, 640.51514331},
+};
+
+struct Case {
+  Integrator integ;
+  double rtol, atol;
+};
+
+class EachIntegrator : public ::testing::TestWithParam<Case> {};
+
+TEST_P(EachIntegrator, ReproducesThePaperNumbersToOnePpm) {
+  const Case c = GetParam();
+  const Result r = run(c.integ, c.rtol, c.atol);
+  ASSERT_EQ(r.status, Status::ok) << r.message;
+  for (const Expected& e : kPaper)
+    EXPECT_LT(rel(r.summary.*e.field, e.value), 1e-6)
+        << e.name << ": " << r.summary.*e.field << " vs " << e.value;
+}
+
+// Each at its recommended tolerance, the loosest rung of data/work_precision.csv within 1e-6 of the
+// rtol 1e-12 run: dopri5 1e-8 (the config default), bulirsch_stoer 1e-10, rosenbrock4 1e-7.
+INSTANTIATE_TEST_SUITE_P(Integrators, EachIntegrator,
+                         ::testing::Values(Case{Integrator::dopri5, 1e-8, 1e-10},
+                                           Case{Integrator::bulirsch_stoer, 1e-10, 1e-12},
+                                           Case{Integrator::rosenbrock4, 1e-7, 1e-9},
+                                           Case{Integrator::rosenbrock4_eigen, 1e-7, 1e-9}));
+
+TEST(WorkPrecision, EventTimesConvergeAsRtolTightens) {
+  for (Integrator integ : {Integrator::dopri5, Integrator::rosenbrock4_eigen}) {
+    const Result ref = run(integ, 1e-11, 1e-13);
+    const Result loose = run(integ, 1e-6, 1e-8);
+    const Result tight = run(integ, 1e-9, 1e-11);
+    ASSERT_EQ(ref.status, Status::ok);
+    ASSERT_EQ(loose.status, Status::ok);
+    ASSERT_EQ(tight.status, Status::ok);
+    auto err = [&](const Result& r) {
+      double e = 0;
+      for (double Summary::*f : {&Summary::thrust_start, &Summary::takeoff, &Summary::apex,
+                                 &Summary::touchdown})
+        e = std::max(e, std::abs(r.summary.*f - ref.summary.*f));
+      return e;
+    };
+    EXPECT_GT(err(loose), err(tight)) << "integrator " << static_cast<int>(integ);
+    EXPECT_LT(err(tight), 1e-7);
+  }
+}
+
+TEST(WorkPrecision, SameParamsGiveABitwiseIdenticalSummary) {
+  for (Integrator integ : {Integrator::dopri5, Integrator::rosenbrock4_eigen}) {
+    const Result a = run(integ, 1e-7, 1e-9), b = run(integ, 1e-7, 1e-9);
+    ASSERT_EQ(a.status, Status::ok);
+    for (double Summary::*f :
+         {&Summary::thrust_start, &Summary::takeoff, &Summary::apex, &Summary::touchdown,
+          &Summary::max_com_rise, &Summary::min_com_rise, &Summary::R_y_peak, &Summary::W_total,
+          &Summary::W_impact, &Summary::I_Ry, &Summary::power_balance_max_rel_residual}) {
+      const double x = a.summary.*f, y = b.summary.*f;
+      EXPECT_EQ(std::memcmp(&x, &y, sizeof x), 0) << x << " vs " << y;
+    }
+    EXPECT_EQ(a.summary.steps, b.summary.steps);
+    EXPECT_EQ(a.summary.rhs_evals, b.summary.rhs_evals);
+    EXPECT_EQ(a.events.size(), b.events.size());
+  }
+}
+
+}  // namespace
+}  // namespace jumpsim
