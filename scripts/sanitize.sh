@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# ASan + UBSan build (the first report is fatal: -fno-sanitize-recover=all) in build-asan, then the
+# whole CTest suite under it.
+#   scripts/sanitize.sh [extra ctest args]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build="${JUMPSIM_ASAN_BUILD:-build-asan}"
+jobs="${JUMPSIM_JOBS:-$(nproc)}"
+
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DJUMPSIM_SANITIZE=ON \
+  -DJUMPSIM_WERROR=ON >/dev/null
+cmake --build "$build" -j"$jobs"
+
+# Leaks count; a report aborts the process so that the test fails.
+export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1}"
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+ctest --test-dir "$build" --output-on-failure -j"$jobs" "$@"
