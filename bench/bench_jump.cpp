@@ -4,6 +4,8 @@
 // output), estimated by subtracting rhs_evals × the cost of one state_derivative call measured here.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <ctime>
 #include <string>
 
@@ -40,6 +42,7 @@ double rhs_ns() {
   return ns;
 }
 
+// rtol 0: the config's tolerance (rtol 1e-8, atol 1e-10); otherwise atol = rtol / 100.
 void BM_jump(benchmark::State& st, Integrator integ, double rtol, bool with_sink) {
   Params p = paper();
   p.sim.integrator = integ;
@@ -53,6 +56,8 @@ void BM_jump(benchmark::State& st, Integrator integ, double rtol, bool with_sink
     benchmark::DoNotOptimize(smp);
     ++rows;
   };
+  timespec c0{}, c1{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c0);
   for (auto _ : st) {
     Result r = simulate(p, with_sink ? sink : SampleSink{});
     if (r.status != Status::ok) {
@@ -62,11 +67,18 @@ void BM_jump(benchmark::State& st, Integrator integ, double rtol, bool with_sink
     s = r.summary;
     benchmark::DoNotOptimize(r);
   }
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c1);
+  const double jump_ns = (1e9 * static_cast<double>(c1.tv_sec - c0.tv_sec) +
+                          static_cast<double>(c1.tv_nsec - c0.tv_nsec)) /
+                         static_cast<double>(std::max<std::int64_t>(st.iterations(), 1));
   st.counters["steps"] = static_cast<double>(s.steps);
   st.counters["rhs_evals"] = static_cast<double>(s.rhs_evals);
   st.counters["rhs_per_step"] = static_cast<double>(s.rhs_evals) / static_cast<double>(s.steps);
   st.counters["rhs_ns_est"] = rhs_ns();
   st.counters["rhs_time_per_jump_us"] = rhs_ns() * static_cast<double>(s.rhs_evals) * 1e-3;
+  // Per-step cost outside the right-hand side: stepper linear algebra, guards, observe, checks.
+  st.counters["non_rhs_ns_per_step"] =
+      (jump_ns - rhs_ns() * static_cast<double>(s.rhs_evals)) / static_cast<double>(s.steps);
 }
 
 #define JUMP(name, integ, rtol, sink) \
@@ -77,5 +89,10 @@ JUMP(dopri5_default_sink, Integrator::dopri5, 0.0, true);
 JUMP(dopri5_rtol1e-10, Integrator::dopri5, 1e-10, false);
 JUMP(bulirsch_stoer_default, Integrator::bulirsch_stoer, 0.0, false);
 JUMP(bulirsch_stoer_rtol1e-10, Integrator::bulirsch_stoer, 1e-10, false);
+// rosenbrock4's recommended tolerance is 1e-7 (data/work_precision.csv): "default" means that.
+JUMP(rosenbrock4_default, Integrator::rosenbrock4, 1e-7, false);
+JUMP(rosenbrock4_eigen_default, Integrator::rosenbrock4_eigen, 1e-7, false);
+JUMP(rosenbrock4_eigen_default_sink, Integrator::rosenbrock4_eigen, 1e-7, true);
+JUMP(rosenbrock4_eigen_rtol1e-10, Integrator::rosenbrock4_eigen, 1e-10, false);
 
 }  // namespace
