@@ -148,13 +148,30 @@ std::vector<Entry> build_table() {
   {
     Entry e;
     e.spec = KeySpec{"simulation.integrator", KeyKind::choice, "",
-                     "odeint dense-output stepper: dopri5 (Dormand-Prince 5(4)) or bulirsch_stoer",
-                     "dopri5 | bulirsch_stoer", {"dopri5", "bulirsch_stoer"}};
-    e.get_choice = [](const Params& x) {
-      return std::string(x.sim.integrator == Integrator::dopri5 ? "dopri5" : "bulirsch_stoer");
+                     "stepper: rosenbrock4_eigen (Kaps-Rentrop 4(3), linearly implicit, on "
+                     "fixed-size Eigen; fastest on this stiff problem), rosenbrock4 (the same "
+                     "method, odeint/uBLAS), dopri5 (odeint Dormand-Prince 5(4)), bulirsch_stoer "
+                     "(odeint; needs rtol <= 1e-10 for 1e-6 accuracy)",
+                     "rosenbrock4_eigen | rosenbrock4 | dopri5 | bulirsch_stoer",
+                     {"rosenbrock4_eigen", "rosenbrock4", "dopri5", "bulirsch_stoer"}};
+    e.get_choice = [](const Params& x) -> std::string {
+      switch (x.sim.integrator) {
+        case Integrator::dopri5:
+          return "dopri5";
+        case Integrator::bulirsch_stoer:
+          return "bulirsch_stoer";
+        case Integrator::rosenbrock4:
+          return "rosenbrock4";
+        case Integrator::rosenbrock4_eigen:
+          return "rosenbrock4_eigen";
+      }
+      return "dopri5";
     };
     e.set_choice = [](Params& x, const std::string& v) {
-      x.sim.integrator = v == "dopri5" ? Integrator::dopri5 : Integrator::bulirsch_stoer;
+      x.sim.integrator = v == "bulirsch_stoer"      ? Integrator::bulirsch_stoer
+                         : v == "rosenbrock4"       ? Integrator::rosenbrock4
+                         : v == "rosenbrock4_eigen" ? Integrator::rosenbrock4_eigen
+                                                    : Integrator::dopri5;
     };
     t.push_back(std::move(e));
   }

@@ -27,9 +27,11 @@ enum class ContactModel {
 
 struct SimOptions {
   double t_end = 1.8;             // s
-  Integrator integrator = Integrator::dopri5;
-  double rtol = 1.0e-8;           // relative tolerance of the stepper
-  double atol = 1.0e-10;          // absolute tolerance of the stepper
+  // Default chosen from the work–precision table (README): the cheapest setting whose summary is
+  // within 1e-6 of an rtol 1e-12 run.
+  Integrator integrator = Integrator::rosenbrock4_eigen;
+  double rtol = 1.0e-7;           // relative tolerance of the stepper
+  double atol = 1.0e-9;           // absolute tolerance of the stepper
   double sample_rate = 1000.0;    // rows of the time series per second, Hz
   double max_step = 0.01;         // largest step, s (guards that cross twice within one step are missed)
   double event_tol = 1.0e-12;     // width of the bracket that locates an event, s

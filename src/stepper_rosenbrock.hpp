@@ -62,9 +62,9 @@ class Rosenbrock4Stepper {
   Vector current_{};
 };
 
-// The same method and step-size controller as odeint's rosenbrock4 / rosenbrock4_controller /
-// rosenbrock4_dense_output (coefficients and formulas copied from Boost 1.74), on fixed-size Eigen
-// types: no heap, an N×N PartialPivLU, and the Jacobian computed once per step (reused when a try
+// The Kaps–Rentrop 4(3) method (the coefficient set odeint's rosenbrock4 uses), with the same
+// error norm, step-size controller and dense output as odeint's rosenbrock4_controller /
+// rosenbrock4_dense_output, written here on fixed-size Eigen types: no heap, an N×N PartialPivLU, and the Jacobian computed once per step (reused when a try
 // is rejected, since x does not change). Same interface as Rosenbrock4Stepper.
 template <int N>
 class Rosenbrock4Fixed {
@@ -118,7 +118,7 @@ class Rosenbrock4Fixed {
   // One try of size dt from x_; on success advances t_, sets the next dt_ and the dense output.
   template <class System>
   bool try_step(System& s, const V& f0, const RowMat& J, double dt, V& xnew, V& xerr) {
-    // Kaps–Rentrop coefficients of odeint's default_rosenbrock_coefficients (Boost 1.74).
+    // Kaps–Rentrop coefficients (the set of odeint's default_rosenbrock_coefficients).
     constexpr double gamma = 0.25;
     constexpr double c21 = -0.5668800000000000e+01, a21 = 0.1544000000000000e+01;
     constexpr double c31 = -0.2430093356833875e+01, c32 = -0.2063599157091915e+00;

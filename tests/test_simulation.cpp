@@ -28,6 +28,18 @@ const JumpRun& paper_run() {
   return r;
 }
 
+// The invariants are checked on a tightly integrated run: at the default tolerance they hold only to
+// the integration error (e.g. x_G ~ 3e-8 m at rtol 1e-7), which would hide nothing but proves less.
+const JumpRun& tight_run() {
+  static const JumpRun r = [] {
+    Params p;
+    p.sim.rtol = 1e-10;
+    p.sim.atol = 1e-12;
+    return run(p);
+  }();
+  return r;
+}
+
 // Fine samples (20 kHz) for the integrated energy balance.
 const JumpRun& fine_run() {
   static const JumpRun r = [] {
@@ -113,21 +125,21 @@ TEST(Simulation, EventSequence) {
 
 TEST(Simulation, CentreOfMassStaysOnTheVertical) {
   double worst = 0.0;
-  for (const Sample& s : paper_run().samples) worst = std::max(worst, std::abs(s.G.x));
+  for (const Sample& s : tight_run().samples) worst = std::max(worst, std::abs(s.G.x));
   EXPECT_LT(worst, 1e-8);
-  EXPECT_LT(paper_run().result.summary.max_abs_x_G, 1e-8);
-  for (const Sample& s : paper_run().samples) ASSERT_EQ(s.q[3], 0.0);  // x ≡ 0
+  EXPECT_LT(tight_run().result.summary.max_abs_x_G, 1e-8);
+  for (const Sample& s : tight_run().samples) ASSERT_EQ(s.q[3], 0.0);  // x ≡ 0
 }
 
 TEST(Simulation, AngularMomentumAboutComVanishes) {
   double worst = 0.0;
-  for (const Sample& s : paper_run().samples) worst = std::max(worst, std::abs(s.H_G));
+  for (const Sample& s : tight_run().samples) worst = std::max(worst, std::abs(s.H_G));
   EXPECT_LT(worst, 1e-6);  // kg·m²/s; link momenta are O(10)
-  EXPECT_LT(paper_run().result.summary.max_flight_H_G, 1e-6);
+  EXPECT_LT(tight_run().result.summary.max_flight_H_G, 1e-6);
 }
 
 TEST(Simulation, BallisticCentreOfMassInFlight) {
-  const JumpRun& r = paper_run();
+  const JumpRun& r = tight_run();
   const Summary& s = r.result.summary;
   const Sample* first = nullptr;
   int n = 0;
@@ -145,16 +157,17 @@ TEST(Simulation, BallisticCentreOfMassInFlight) {
 }
 
 TEST(Simulation, PostImpactConditions) {
-  for (const Event& e : paper_run().result.events) {
+  for (const Event& e : tight_run().result.events) {
     if (e.name != "touchdown") continue;
     EXPECT_EQ(e.after.qd[4], 0.0);               // ẏ⁺ = 0
     EXPECT_NEAR(e.after.G.dx, 0.0, 1e-9);        // ẋ_G⁺ = 0
     EXPECT_LT(e.before.qd[4], 0.0);              // it was falling
-    EXPECT_GT(paper_run().result.summary.I_Ry, 0.0);
+    EXPECT_GT(tight_run().result.summary.I_Ry, 0.0);
     for (int k = 0; k < 3; ++k) EXPECT_EQ(e.before.q[k], e.after.q[k]);  // α does not jump
-    EXPECT_NEAR(e.before.q[4], 0.0, 1e-12);     // located on the ground
+    // Located on the ground: within the event bracket (1e-12 s) times the falling speed.
+    EXPECT_NEAR(e.before.q[4], 0.0, 2.0 * std::abs(e.before.qd[4]) * 1e-12);
     // Linear momentum: M (ẏ_G⁺ − ẏ_G⁻) = I_Ry.
-    EXPECT_NEAR(75.0 * (e.after.G.dy - e.before.G.dy), paper_run().result.summary.I_Ry, 1e-9);
+    EXPECT_NEAR(75.0 * (e.after.G.dy - e.before.G.dy), tight_run().result.summary.I_Ry, 1e-9);
     return;
   }
   FAIL() << "no touchdown event";
