@@ -45,6 +45,11 @@ void remove_pending_temp_files() noexcept {
 }
 
 AtomicFile::AtomicFile(std::filesystem::path target) : target_(std::move(target)) {
+  // Refuse a target that rename() could not replace before anything is written, so that a run
+  // fails before it has replaced any of its outputs.
+  std::error_code ec;
+  if (std::filesystem::is_directory(target_, ec))
+    throw IoError(fmt::format("cannot write {}: it is a directory", target_.string()));
   temp_ = target_;
   temp_.replace_filename(fmt::format(".{}.tmp-{}", target_.filename().string(), ::getpid()));
   slot_ = claim_slot(temp_.string());

@@ -144,15 +144,38 @@ TEST_F(AtomicFileTest, UncreatableTemporaryIsAnIoErrorNamingThePath) {
   EXPECT_EQ(read(dir_ / "plain"), "I am a file");
 }
 
-TEST_F(AtomicFileTest, CommitOntoADirectoryIsAnIoErrorAndLeavesNoTemporary) {
+TEST_F(AtomicFileTest, ATargetThatIsADirectoryIsRefusedAtOnce) {
   fs::create_directories(dir_ / "target_is_a_dir" / "child");
-  {
+  try {
     AtomicFile f(dir_ / "target_is_a_dir");
-    f.write("x");
-    EXPECT_THROW(f.commit(), IoError);
+    FAIL() << "expected IoError";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a directory"), std::string::npos) << e.what();
   }
   EXPECT_EQ(names(), std::vector<std::string>{"target_is_a_dir"});
   EXPECT_TRUE(fs::is_directory(dir_ / "target_is_a_dir" / "child"));
+}
+
+TEST_F(AtomicFileTest, CommitTwiceOrWriteAfterCommitIsAnIoError) {
+  AtomicFile f(dir_ / "x");
+  f.write("1");
+  f.commit();
+  EXPECT_THROW(f.commit(), IoError);
+  EXPECT_THROW(f.write("2"), IoError);
+  EXPECT_EQ(read(dir_ / "x"), "1");
+}
+
+TEST_F(AtomicFileTest, RenameFailureLeavesNoTemporary) {
+  // The target becomes a non-empty directory between construction and commit.
+  const fs::path t = dir_ / "late";
+  {
+    AtomicFile f(t);
+    f.write("x");
+    fs::create_directories(t / "child");
+    EXPECT_THROW(f.commit(), IoError);
+  }
+  EXPECT_EQ(names(), std::vector<std::string>{"late"});
+  EXPECT_TRUE(fs::is_directory(t / "child"));
 }
 
 TEST_F(AtomicFileTest, EnsureOutputDirCreatesParentsAndRejectsAFile) {

@@ -173,15 +173,21 @@ TEST_F(CliErrors, Exit5WhenTheOutputPathIsAFile) {
   EXPECT_EQ(slurp(file), "keep me");
 }
 
-TEST_F(CliErrors, Exit5WhenAnOutputFileIsADirectory) {
-  // summary.json exists as a non-empty directory: the rename over it fails after the run.
+TEST_F(CliErrors, Exit5WhenAnOutputFileIsADirectoryAndNothingIsReplaced) {
+  // summary.json has become a directory: the run must fail before it replaces the other two.
   const fs::path out = root_ / "out";
+  previous_run(out);
+  fs::remove(out / "summary.json");
   fs::create_directories(out / "summary.json" / "inside");
-  EXPECT_EQ(jumpsim("run configs/paper.yaml -q --out '" + out.string() + "'"), 5) << err_;
+  const Snapshot before = snapshot(out);
+  EXPECT_EQ(jumpsim("run configs/paper.yaml -q --out '" + out.string() +
+                    "' --set control.thrust_torque=600"),
+            5)
+      << err_;
   EXPECT_TRUE(contains(err_, "I/O error")) << err_;
-  EXPECT_TRUE(contains(err_, "summary.json")) << err_;
-  for (const auto& e : fs::directory_iterator(out))
-    EXPECT_FALSE(contains(e.path().filename().string(), ".tmp")) << e.path();
+  EXPECT_TRUE(contains(err_, (out / "summary.json").string() + ": it is a directory")) << err_;
+  EXPECT_EQ(snapshot(out), before) << "timeseries.csv and events.csv were replaced, or a temporary "
+                                      "file was left";
   EXPECT_TRUE(fs::is_directory(out / "summary.json" / "inside"));
 }
 
