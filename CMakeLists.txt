@@ -21,6 +21,7 @@ find_package(Boost 1.74 REQUIRED CONFIG)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(NLopt REQUIRED)
 
 # Warnings for the project's own targets only.
 add_library(jumpsim_warnings INTERFACE)
@@ -52,7 +53,7 @@ set_target_properties(jumpsim_rosenbrock PROPERTIES CXX_STANDARD 17 POSITION_IND
 target_link_libraries(jumpsim_rosenbrock PRIVATE Eigen3::Eigen Boost::headers jumpsim_warnings)
 target_sources(jumpsim_core PRIVATE $<TARGET_OBJECTS:jumpsim_rosenbrock>)
 target_include_directories(jumpsim_core PUBLIC src)
-target_link_libraries(jumpsim_core PUBLIC Eigen3::Eigen Boost::headers PRIVATE jumpsim_warnings)
+target_link_libraries(jumpsim_core PUBLIC Eigen3::Eigen Boost::headers PRIVATE NLopt::nlopt jumpsim_warnings)
 
 # I/O library: configuration files and output writers.
 add_library(jumpsim_io

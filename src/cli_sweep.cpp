@@ -547,7 +547,7 @@ int do_optimize(const OptimizeCliOptions& o) {
     at = run_at(base, ks, vs, why);
   }
   const char* method = keys.size() == 1 ? "Brent (Boost.Math brent_find_minima)"
-                                        : "cyclic coordinate descent with Brent line searches";
+                                        : "NLopt Subplex (LN_SBPLX, bounded)";
   if (!o.quiet) {
     for (std::size_t i = 0; i < keys.size(); ++i)
       std::cout << fmt::format("{} = {}   (in [{}, {}])\n", keys[i], mr.x.empty() ? NAN : mr.x[i],

@@ -1,5 +1,7 @@
 #include "design_search.hpp"
 
+#include <nlopt.hpp>
+
 #include <algorithm>
 #include <boost/math/tools/minima.hpp>
 #include <boost/math/tools/toms748_solve.hpp>
@@ -220,17 +222,38 @@ MinimizeResult minimize_box(const VectorFunction& f, const std::vector<Interval>
     r.cycles = 1;
     r.converged = std::isfinite(fx) && r.message.empty();
   } else {
-    for (r.cycles = 1; r.cycles <= o.max_cycles; ++r.cycles) {
-      const double before = fx;
-      for (std::size_t i = 0; i < n; ++i) line_search(i);
-      if (std::isfinite(before) && before - fx <= o.f_rel_tol * std::max(std::abs(fx), 1e-300)) {
-        r.converged = std::isfinite(fx);
-        break;
-      }
+    // Several variables: NLopt's Subplex (LN_SBPLX), a derivative-free simplex method on subspaces
+    // with bound constraints, which tolerates the +∞ of failed runs (a discontinuous objective).
+    nlopt::opt opt(nlopt::LN_SBPLX, static_cast<unsigned>(n));
+    std::vector<double> lo(n), hi(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      lo[i] = box[i].lo;
+      hi[i] = box[i].hi;
     }
-    if (r.cycles > o.max_cycles) {
-      r.cycles = o.max_cycles;
-      r.message = format("still improving after {} coordinate cycles", o.max_cycles);
+    opt.set_lower_bounds(lo);
+    opt.set_upper_bounds(hi);
+    using Eval = decltype(eval);
+    opt.set_min_objective(
+        [](const std::vector<double>& p, std::vector<double>& /*grad*/, void* data) {
+          return (*static_cast<Eval*>(data))(p);
+        },
+        &eval);
+    opt.set_xtol_rel(o.x_rel_tol);
+    opt.set_ftol_rel(o.f_rel_tol);
+    opt.set_maxeval(o.max_iterations * o.max_cycles);
+    r.cycles = 0;
+    try {
+      const nlopt::result res = opt.optimize(x, fx);
+      r.iterations = r.evaluations;
+      if (res == nlopt::MAXEVAL_REACHED) {
+        r.message = format("NLopt Subplex stopped at the evaluation limit ({})", opt.get_maxeval());
+      } else {
+        r.converged = res > 0 && std::isfinite(fx);
+      }
+    } catch (const nlopt::roundoff_limited&) {
+      r.converged = std::isfinite(fx);  // as close as round-off allows
+    } catch (const std::exception& e) {
+      r.message = format("NLopt Subplex failed: {}", e.what());
     }
   }
   r.x = x;

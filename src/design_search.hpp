@@ -48,7 +48,7 @@ struct Interval {
 struct MinimizeOptions {
   double x_rel_tol = 1e-6;  // Brent's relative tolerance on x (bits = −log2 of it)
   int max_iterations = 200; // per one-dimensional Brent search
-  int max_cycles = 30;      // coordinate cycles (several variables)
+  int max_cycles = 30;      // several variables: evaluation limit = max_iterations · max_cycles
   double f_rel_tol = 1e-9;  // a cycle that improves f by less than this (relative) ends the search
 };
 
@@ -57,17 +57,17 @@ struct MinimizeResult {
   std::vector<double> x;
   double value = std::numeric_limits<double>::infinity();
   int evaluations = 0;
-  int iterations = 0;  // Brent iterations, summed
-  int cycles = 0;      // coordinate cycles (1 for one variable)
+  int iterations = 0;  // Brent iterations (one variable) or NLopt evaluations (several)
+  int cycles = 0;      // 1 for one variable (Brent), 0 for NLopt
   std::string message;
 };
 
 using VectorFunction = std::function<double(const std::vector<double>&)>;
 
 // Minimises f over the box. One variable: Boost.Math brent_find_minima on [lo, hi]. Several:
-// cyclic coordinate descent, a Brent search along each coordinate in turn (the others fixed), from
-// `start` (the box centre when empty) until a cycle improves f by less than f_rel_tol. This finds
-// a local minimum of a smooth f; it is not NLopt (see README). NaN values count as +∞.
+// NLopt's Subplex (LN_SBPLX) with the box as bounds, from `start` (the box centre when empty),
+// stopping at x_rel_tol / f_rel_tol or after max_iterations·max_cycles evaluations. A local
+// method: it finds a local minimum. NaN values count as +∞.
 MinimizeResult minimize_box(const VectorFunction& f, const std::vector<Interval>& box,
                             const std::vector<double>& start, const MinimizeOptions& options);
 

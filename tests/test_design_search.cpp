@@ -79,7 +79,7 @@ TEST(DesignSearch, FailedEvaluationsCountAsInfinity) {
   EXPECT_NE(none.message.find("every evaluation failed"), std::string::npos);
 }
 
-TEST(DesignSearch, CoordinateBrentFindsASeparableAndACoupledMinimum) {
+TEST(DesignSearch, NloptFindsACoupledMinimumInABox) {
   MinimizeOptions o;
   o.x_rel_tol = 1e-8;
   const MinimizeResult r = minimize_box(
@@ -90,7 +90,17 @@ TEST(DesignSearch, CoordinateBrentFindsASeparableAndACoupledMinimum) {
   ASSERT_TRUE(r.converged) << r.message;
   EXPECT_NEAR(r.x[0], 1, 1e-4);
   EXPECT_NEAR(r.x[1], -0.5, 1e-4);
-  EXPECT_GT(r.cycles, 1);
+  EXPECT_EQ(r.cycles, 0);  // NLopt, not the one-variable Brent path
+  // A minimum on the boundary of the box, and +∞ (failed runs) in part of it.
+  const MinimizeResult b = minimize_box(
+      [](const std::vector<double>& x) {
+        if (x[0] > 2.5) return std::numeric_limits<double>::infinity();
+        return (x[0] - 5) * (x[0] - 5) + (x[1] - 1) * (x[1] - 1);
+      },
+      {{0, 4}, {-2, 2}}, {}, o);
+  ASSERT_TRUE(b.converged) << b.message;
+  EXPECT_NEAR(b.x[0], 2.5, 1e-3);
+  EXPECT_NEAR(b.x[1], 1.0, 1e-3);
 }
 
 // A real jump: the thrust torque that gives a 0.10 m CoM rise (a shortened run, ending soon after
