@@ -2,7 +2,8 @@
 // jump. For each run: steps, RHS evaluations, median CPU time per jump, and the relative error of the
 // summary numbers against a reference run (dopri5, rtol 1e-12, atol 1e-14).
 //
-// usage: work_precision [out.csv] [min_seconds_per_cell]   (default data/work_precision.csv, 0.2)
+// usage: work_precision [out.csv] [min_seconds_per_cell] [integrator]
+//        (default data/work_precision.csv, 0.2, all integrators; "-" as out.csv writes no file)
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -45,6 +46,7 @@ struct Integ {
 int main(int argc, char** argv) {
   const std::string out = argc > 1 ? argv[1] : std::string(JUMPSIM_SOURCE_DIR) + "/data/work_precision.csv";
   const double min_s = argc > 2 ? std::stod(argv[2]) : 0.2;
+  const std::string only = argc > 3 ? argv[3] : std::string();
   const Params base = load_config_file(std::string(JUMPSIM_SOURCE_DIR) + "/configs/paper.yaml");
 
   Params pref = base;
@@ -61,7 +63,7 @@ int main(int argc, char** argv) {
                                      {"bulirsch_stoer", Integrator::bulirsch_stoer},
                                      {"rosenbrock4", Integrator::rosenbrock4},
                                      {"rosenbrock4_eigen", Integrator::rosenbrock4_eigen}};
-  std::FILE* f = std::fopen(out.c_str(), "w");
+  std::FILE* f = std::fopen(out == "-" ? "/dev/null" : out.c_str(), "w");
   if (!f) {
     std::perror(out.c_str());
     return 1;
@@ -71,6 +73,7 @@ int main(int argc, char** argv) {
   std::printf("| integrator | rtol | steps | RHS evals | CPU µs/jump | rel err max_com_rise | "
               "rel err W_total | max rel err (7 keys) |\n|---|---|---|---|---|---|---|---|\n");
   for (const Integ& in : integs) {
+    if (!only.empty() && only != in.name) continue;
     for (int e = 4; e <= 12; ++e) {
       Params p = base;
       p.sim.integrator = in.value;

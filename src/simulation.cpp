@@ -662,9 +662,15 @@ class Runner {
     // Ẇ by forward differences in the only columns they depend on: α (0..2) and α̇ (5..7). D, h and
     // the torques do not depend on x, y, ẋ, ẏ or W.
     void jacobian(const double* xp, double* J) {
-      State x, f0, f1;
+      State x, f0;
       std::copy(xp, xp + x.size(), x.begin());
       (*this)(x, f0, 0.0);
+      jacobian(xp, f0.data(), J);
+    }
+    // The same, with f0 = f(x) given (Rosenbrock4Fixed has it already).
+    void jacobian(const double* xp, const double* f0, double* J) {
+      State x, f1;
+      std::copy(xp, xp + x.size(), x.begin());
       std::fill(J, J + 121, 0.0);
       for (int i = 0; i < 3; ++i) J[11 * i + 5 + i] = 1.0;
       if (phase_contact(self->ctx_.phase) == Contact::flight) J[11 * 4 + 9] = 1.0;
@@ -716,7 +722,7 @@ Result simulate(const Params& params, const SampleSink& sink) {
       return r.run();
     }
     case Integrator::rosenbrock4_eigen: {
-      using Stepper = Rosenbrock4Fixed<std::tuple_size_v<State>>;
+      using Stepper = Rosenbrock4Fixed<std::tuple_size_v<State>, 5>;  // (q[5], q̇[5], W)
       Runner<Stepper> r(params, Stepper(o.atol, o.rtol, o.max_step), sink);
       return r.run();
     }

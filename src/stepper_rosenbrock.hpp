@@ -64,10 +64,24 @@ class Rosenbrock4Stepper {
 
 // The Kaps–Rentrop 4(3) method (the coefficient set odeint's rosenbrock4 uses), with the same
 // error norm, step-size controller and dense output as odeint's rosenbrock4_controller /
-// rosenbrock4_dense_output, written here on fixed-size Eigen types: no heap, an N×N PartialPivLU, and the Jacobian computed once per step (reused when a try
-// is rejected, since x does not change). Same interface as Rosenbrock4Stepper.
-template <int N>
+// rosenbrock4_dense_output, written here on fixed-size Eigen types: no heap, and the Jacobian
+// computed once per step (reused when a try is rejected, since x does not change). Same interface
+// as Rosenbrock4Stepper, except that the system provides
+//   void jacobian(const double* x, const double* f, double* J);   // f = f(x), already computed
+// so that a finite-difference Jacobian need not evaluate f(x) again.
+//
+// The linear systems (I/(γh) − J) z = r. With NQ = 0, an N×N PartialPivLU. With NQ > 0 the state
+// is read as (p[NQ], v[NQ], w[N − 2NQ]) — positions, velocities and quadratures — and where J has
+// the structure of a mechanical system,
+//   ∂ṗ/∂p = 0, ∂ṗ/∂v = diag(e) with e_i ∈ {0, 1}, and no entry of f depending on w,
+// (checked entry by entry on every Jacobian; a J without it takes the dense path) the system is
+// reduced to NQ unknowns: zp_i for e_i = 1 (then zv_i = c zp_i − rp_i, c = 1/(γh)), zv_i for e_i = 0
+// (then zp_i = rp_i / c); the velocity rows give an NQ×NQ system, and the quadrature rows are
+// explicit: zw = (rw + ∂ẇ/∂p zp + ∂ẇ/∂v zv) / c.
+template <int N, int NQ = 0>
 class Rosenbrock4Fixed {
+  static_assert(NQ >= 0 && 2 * NQ <= N, "Rosenbrock4Fixed: N must hold NQ positions and velocities");
+
  public:
   using Vector = std::array<double, N>;
 
@@ -91,7 +105,8 @@ class Rosenbrock4Fixed {
     V f0;
     s.rhs(x_.data(), f0.data());
     RowMat J;
-    s.jacobian(x_.data(), J.data());
+    s.jacobian(x_.data(), f0.data(), J.data());
+    structured_ = NQ > 0 && has_structure(J);
     V xnew, xerr;
     for (int fails = 0;; ++fails) {
       if (fails > 500) throw std::runtime_error("rosenbrock4: step size adjustment failed");
@@ -114,6 +129,85 @@ class Rosenbrock4Fixed {
  private:
   using V = Eigen::Matrix<double, N, 1>;
   using RowMat = Eigen::Matrix<double, N, N, Eigen::RowMajor>;
+  static constexpr int NR = NQ > 0 ? NQ : 1;  // size of the reduced system (unused when NQ = 0)
+  using VR = Eigen::Matrix<double, NR, 1>;
+  using MatR = Eigen::Matrix<double, NR, NR>;
+
+  // Whether J has the mechanical structure described above the class. A J with a non-finite entry
+  // takes the dense path, which carries the NaN into the state (the reduced solve could lose it in
+  // a 0·∞ or x/∞ and return a finite, wrong step).
+  static bool has_structure(const RowMat& J) {
+    if (!J.allFinite()) return false;
+    for (int i = 0; i < NQ; ++i)
+      for (int j = 0; j < N; ++j) {
+        const double v = J(i, j);
+        if (j == NQ + i ? !(v == 0.0 || v == 1.0) : v != 0.0) return false;
+      }
+    for (int i = 0; i < N; ++i)
+      for (int j = 2 * NQ; j < N; ++j)
+        if (J(i, j) != 0.0) return false;
+    return true;
+  }
+
+  // (cI − J), factored: dense, or reduced to the NQ unknowns.
+  struct Linear {
+    const RowMat* J = nullptr;
+    double c = 0;
+    bool structured = false;
+    std::array<bool, NR> e{};
+    Eigen::PartialPivLU<Eigen::Matrix<double, N, N>> lu;
+    Eigen::PartialPivLU<MatR> lu_r;
+
+    void factor(const RowMat& Jm, double cc, bool use_structure) {
+      J = &Jm;
+      c = cc;
+      structured = use_structure;
+      MatR M;
+      if (structured) {
+        for (int j = 0; j < NQ; ++j) {
+          e[j] = Jm(j, NQ + j) == 1.0;
+          const double P = e[j] ? 1.0 : 0.0, Vj = e[j] ? c : 1.0;
+          for (int k = 0; k < NQ; ++k) M(k, j) = -(Jm(NQ + k, j) * P + Jm(NQ + k, NQ + j) * Vj);
+          M(j, j) += c * Vj;
+        }
+        structured = M.allFinite();  // an overflow in c²I − A − cB: the dense path, as above
+      }
+      if (!structured) {
+        Eigen::Matrix<double, N, N> A = -Jm;
+        A.diagonal().array() += c;
+        lu.compute(A);
+        return;
+      }
+      lu_r.compute(M);
+    }
+
+    V solve(const V& r) const {
+      if (!structured) return lu.solve(r);
+      const RowMat& Jm = *J;
+      VR p0, v0, rhs;
+      for (int j = 0; j < NQ; ++j) {
+        p0[j] = e[j] ? 0.0 : r[j] / c;
+        v0[j] = e[j] ? -r[j] : 0.0;
+      }
+      for (int k = 0; k < NQ; ++k) {
+        double acc = r[NQ + k] - c * v0[k];
+        for (int j = 0; j < NQ; ++j) acc += Jm(NQ + k, j) * p0[j] + Jm(NQ + k, NQ + j) * v0[j];
+        rhs[k] = acc;
+      }
+      const VR u = lu_r.solve(rhs);
+      V z;
+      for (int j = 0; j < NQ; ++j) {
+        z[j] = e[j] ? u[j] : p0[j];
+        z[NQ + j] = e[j] ? c * u[j] - r[j] : u[j];
+      }
+      for (int i = 2 * NQ; i < N; ++i) {
+        double acc = r[i];
+        for (int j = 0; j < 2 * NQ; ++j) acc += Jm(i, j) * z[j];
+        z[i] = acc / c;
+      }
+      return z;
+    }
+  };
 
   // One try of size dt from x_; on success advances t_, sets the next dt_ and the dense output.
   template <class System>
@@ -141,9 +235,8 @@ class Rosenbrock4Fixed {
                      d33 = 0.1643084320892478e+02, d34 = 0.2476722511418386e+02,
                      d35 = -0.6594389125716872e+01;
     // The system is autonomous: ∂f/∂t = 0, so the d_i dt ∂f/∂t terms vanish.
-    Eigen::Matrix<double, N, N> A = -J;
-    A.diagonal().array() += 1.0 / (gamma * dt);
-    const Eigen::PartialPivLU<Eigen::Matrix<double, N, N>> lu(A);
+    lin_.factor(J, 1.0 / (gamma * dt), structured_);
+    const Linear& lu = lin_;
     V f, xt;
     const V g1 = lu.solve(f0);
     xt = x_ + a21 * g1;
@@ -173,7 +266,9 @@ class Rosenbrock4Fixed {
     constexpr double safe = 0.9, fac1 = 5.0, fac2 = 1.0 / 6.0;
     double fac = std::max(fac2, std::min(fac1, std::pow(err, 0.25) / safe));
     double dt_new = dt / fac;
-    if (!(err <= 1.0)) {
+    // As odeint's controller: `err > 1` rejects, so a NaN error is accepted and the caller sees
+    // the non-finite state (rejecting it would shrink dt until the step-adjustment limit).
+    if (err > 1.0) {
       dt_ = dt_new;
       last_rejected_ = true;
       return false;
@@ -200,7 +295,8 @@ class Rosenbrock4Fixed {
   double atol_, rtol_, max_dt_;
   V x_ = V::Zero(), x_old_ = V::Zero(), cont3_ = V::Zero(), cont4_ = V::Zero();
   double t_ = 0, t_old_ = 0, dt_ = 0, dt_old_ = 0, err_old_ = 1;
-  bool first_step_ = true, last_rejected_ = false;
+  bool first_step_ = true, last_rejected_ = false, structured_ = false;
+  Linear lin_;
   Vector current_{};
 };
 
