@@ -149,62 +149,89 @@ class Rosenbrock4Fixed {
     return true;
   }
 
-  // (cI − J), factored: dense, or reduced to the NQ unknowns.
+  // (cI − J), factored: dense, or reduced to the NQ unknowns. Reduced: with E = diag(e),
+  // A = ∂v̇/∂p, B = ∂v̇/∂v, the velocity rows read M u = r_v + G r_p with
+  //   M = c·diag(c e + 1 − e) − A E − B (c E + 1 − E),   G = A (1 − E)/c − B E + c E,
+  // so u = M⁻¹ r_v + (M⁻¹ G) r_p, both matrices formed once per try (M⁻¹ explicitly: NQ is small and
+  // M is dominated by its diagonal c² or c terms).
   struct Linear {
     const RowMat* J = nullptr;
     double c = 0;
     bool structured = false;
-    std::array<bool, NR> e{};
+    VR ev = VR::Zero();  // e as 0/1
+    MatR K1, K2;
     Eigen::PartialPivLU<Eigen::Matrix<double, N, N>> lu;
-    Eigen::PartialPivLU<MatR> lu_r;
 
     void factor(const RowMat& Jm, double cc, bool use_structure) {
       J = &Jm;
       c = cc;
       structured = use_structure;
-      MatR M;
       if (structured) {
+        MatR M, G;
         for (int j = 0; j < NQ; ++j) {
-          e[j] = Jm(j, NQ + j) == 1.0;
-          const double P = e[j] ? 1.0 : 0.0, Vj = e[j] ? c : 1.0;
-          for (int k = 0; k < NQ; ++k) M(k, j) = -(Jm(NQ + k, j) * P + Jm(NQ + k, NQ + j) * Vj);
+          const bool e = Jm(j, NQ + j) == 1.0;
+          ev[j] = e ? 1.0 : 0.0;
+          const double Vj = e ? c : 1.0;
+          for (int k = 0; k < NQ; ++k) {
+            const double A = Jm(NQ + k, j), B = Jm(NQ + k, NQ + j);
+            M(k, j) = -(e ? A + B * Vj : B);
+            G(k, j) = e ? -B : A / c;
+          }
           M(j, j) += c * Vj;
+          G(j, j) += e ? c : 0.0;
         }
-        structured = M.allFinite();  // an overflow in c²I − A − cB: the dense path, as above
+        // An overflow in M (or a singular M): the dense path, which carries NaN into the state.
+        structured = M.allFinite() && gauss_jordan(M, G) && K1.allFinite() && K2.allFinite();
       }
       if (!structured) {
         Eigen::Matrix<double, N, N> A = -Jm;
         A.diagonal().array() += c;
         lu.compute(A);
-        return;
       }
-      lu_r.compute(M);
+    }
+
+    // [K1 K2] = M⁻¹ [I G] by Gauss–Jordan elimination with partial pivoting (Eigen's generic
+    // inverse goes through blocked LU and GEMM kernels, several times slower at this size).
+    bool gauss_jordan(MatR M, const MatR& G) {
+      K1.setIdentity();
+      K2 = G;
+      for (int k = 0; k < NQ; ++k) {
+        int piv = k;
+        for (int i = k + 1; i < NQ; ++i)
+          if (std::abs(M(i, k)) > std::abs(M(piv, k))) piv = i;
+        if (!(M(piv, k) != 0.0)) return false;
+        if (piv != k) {
+          M.row(k).swap(M.row(piv));
+          K1.row(k).swap(K1.row(piv));
+          K2.row(k).swap(K2.row(piv));
+        }
+        const double inv = 1.0 / M(k, k);
+        M.row(k) *= inv;
+        K1.row(k) *= inv;
+        K2.row(k) *= inv;
+        for (int i = 0; i < NQ; ++i) {
+          if (i == k) continue;
+          const double f = M(i, k);
+          if (f == 0.0) continue;
+          M.row(i) -= f * M.row(k);
+          K1.row(i) -= f * K1.row(k);
+          K2.row(i) -= f * K2.row(k);
+        }
+      }
+      return true;
     }
 
     V solve(const V& r) const {
       if (!structured) return lu.solve(r);
       const RowMat& Jm = *J;
-      VR p0, v0, rhs;
-      for (int j = 0; j < NQ; ++j) {
-        p0[j] = e[j] ? 0.0 : r[j] / c;
-        v0[j] = e[j] ? -r[j] : 0.0;
-      }
-      for (int k = 0; k < NQ; ++k) {
-        double acc = r[NQ + k] - c * v0[k];
-        for (int j = 0; j < NQ; ++j) acc += Jm(NQ + k, j) * p0[j] + Jm(NQ + k, NQ + j) * v0[j];
-        rhs[k] = acc;
-      }
-      const VR u = lu_r.solve(rhs);
+      const auto rp = r.template head<NR>();
+      const VR u = K1 * r.template segment<NR>(NQ) + K2 * rp;
       V z;
-      for (int j = 0; j < NQ; ++j) {
-        z[j] = e[j] ? u[j] : p0[j];
-        z[NQ + j] = e[j] ? c * u[j] - r[j] : u[j];
-      }
-      for (int i = 2 * NQ; i < N; ++i) {
-        double acc = r[i];
-        for (int j = 0; j < 2 * NQ; ++j) acc += Jm(i, j) * z[j];
-        z[i] = acc / c;
-      }
+      z.template head<NR>() = ev.cwiseProduct(u) + (VR::Ones() - ev).cwiseProduct(rp) / c;
+      z.template segment<NR>(NQ) =
+          ev.cwiseProduct(c * u - rp) + (VR::Ones() - ev).cwiseProduct(u);
+      for (int i = 2 * NQ; i < N; ++i)
+        z[i] = (r[i] + Jm.row(i).template head<2 * NR>().dot(z.template head<2 * NR>())) / c;
       return z;
     }
   };
