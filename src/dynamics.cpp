@@ -15,10 +15,10 @@ struct Terms {
   double h[5];     // C[q̇²] + gE[sin q]
 };
 
-inline Terms terms(const Model& m, const Vec5& q, const Vec5& qd) {
-  const double s1 = std::sin(q[0]), c1 = std::cos(q[0]);
-  const double s2 = std::sin(q[1]), c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]), c3 = std::cos(q[2]);
+inline Terms terms(const Model& m, const Trig& tr, const Vec5& qd) {
+  const double s1 = tr.s[0], c1 = tr.c[0];
+  const double s2 = tr.s[1], c2 = tr.c[1];
+  const double s3 = tr.s[2], c3 = tr.c[2];
   const double cos12 = c1 * c2 + s1 * s2, sin12 = s1 * c2 - c1 * s2;  // of α1 − α2
   const double cos13 = c1 * c3 + s1 * s3, sin13 = s1 * c3 - c1 * s3;  // of α1 − α3
   const double cos23 = c2 * c3 + s2 * s3, sin23 = s2 * c3 - c2 * s3;  // of α2 − α3
@@ -63,9 +63,23 @@ inline void solve3(const double A[3][3], const double b[3], double z[3]) {
 
 }  // namespace
 
+Trig trig_of(const Vec5& q) {
+  Trig tr;
+  for (int i = 0; i < 3; ++i) {
+    tr.s[i] = std::sin(q[i]);
+    tr.c[i] = std::cos(q[i]);
+  }
+  return tr;
+}
+
 Accel constrained_dynamics(const Model& m, Contact contact, const Vec5& q, const Vec5& qd,
                            double Gamma_b) {
-  const Terms t = terms(m, q, qd);
+  return constrained_dynamics(m, contact, trig_of(q), qd, Gamma_b);
+}
+
+Accel constrained_dynamics(const Model& m, Contact contact, const Trig& tr, const Vec5& qd,
+                           double Gamma_b) {
+  const Terms t = terms(m, tr, qd);
   // Rows 1..4 of D restricted to the α columns, with rhs; ẍ = 0 removes column 4.
   double Da[4][3];
   for (int i = 0; i < 4; ++i)

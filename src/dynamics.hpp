@@ -21,8 +21,18 @@ struct Accel {
   double Gamma_c;  // total hip torque Γc that keeps x_G = 0, N·m
 };
 
+// sin and cos of α1..α3, the only transcendental part of the fast path: a caller that evaluates
+// the dynamics at several q̇ (or several α differing in one entry) computes them once.
+struct Trig {
+  double s[3], c[3];
+};
+Trig trig_of(const Vec5& q);
+
 // Fast path: eliminates Γc (sum of rows 2 and 3) and, in flight, ÿ (row 5), leaving a 3×3 solve.
 Accel constrained_dynamics(const Model& m, Contact contact, const Vec5& q, const Vec5& qd,
+                           double Gamma_b);
+// The same with tr = trig_of(q) given (q itself enters only through tr).
+Accel constrained_dynamics(const Model& m, Contact contact, const Trig& tr, const Vec5& qd,
                            double Gamma_b);
 // Reference path: the full 5×5 system solved as written (used to cross-check the fast path).
 Accel constrained_dynamics_5x5(const Model& m, Contact contact, const Vec5& q, const Vec5& qd,

@@ -67,7 +67,8 @@ struct Point {
   double phi_b, phi_c, dphi_b, dphi_c;
 };
 
-Point solve_point(const PhaseContext& ctx, const State& x) {
+// `tr`, when given, is trig_of(q) already computed by the caller.
+Point solve_point(const PhaseContext& ctx, const State& x, const Trig* tr = nullptr) {
   const Vec5 q = q_of(x), qd = qd_of(x);
   const Params& p = *ctx.params;
   Point pt;
@@ -79,22 +80,27 @@ Point solve_point(const PhaseContext& ctx, const State& x) {
       knee_actuator_torque(p.control, ctx.phase, ctx.floor_active, pt.phi_b, pt.dphi_b);
   pt.Gamma_bs = knee_spring_torque(p.springs, pt.phi_b);
   pt.Gamma_b = pt.Gamma_b_act + pt.Gamma_bs;  // (22)
-  pt.acc = constrained_dynamics(*ctx.model, phase_contact(ctx.phase), q, qd, pt.Gamma_b);
+  pt.acc = tr ? constrained_dynamics(*ctx.model, phase_contact(ctx.phase), *tr, qd, pt.Gamma_b)
+              : constrained_dynamics(*ctx.model, phase_contact(ctx.phase), q, qd, pt.Gamma_b);
   pt.Gamma_cs = hip_spring_torque(p.springs, pt.phi_c);
   pt.Gamma_c_act = pt.acc.Gamma_c - pt.Gamma_cs;  // the drive supplies what the spring does not
   return pt;
 }
 
-}  // namespace
-
-void state_derivative(const PhaseContext& ctx, const State& x, State& dxdt) {
-  const Point pt = solve_point(ctx, x);
+void derivative(const PhaseContext& ctx, const State& x, State& dxdt, const Trig* tr) {
+  const Point pt = solve_point(ctx, x, tr);
   const bool flight = phase_contact(ctx.phase) == Contact::flight;
   for (int i = 0; i < 3; ++i) dxdt[i] = x[5 + i];
   dxdt[3] = 0.0;                      // x ≡ 0 in every phase
   dxdt[4] = flight ? x[9] : 0.0;      // y ≡ 0 in support
   for (int i = 0; i < 5; ++i) dxdt[5 + i] = pt.acc.qdd[i];
   dxdt[10] = drive_power(pt.Gamma_b_act, pt.dphi_b, pt.Gamma_c_act, pt.dphi_c);  // (24)
+}
+
+}  // namespace
+
+void state_derivative(const PhaseContext& ctx, const State& x, State& dxdt) {
+  derivative(ctx, x, dxdt, nullptr);
 }
 
 Sample evaluate(const PhaseContext& ctx, double t, const State& x) {
@@ -674,11 +680,19 @@ class Runner {
       std::fill(J, J + 121, 0.0);
       for (int i = 0; i < 3; ++i) J[11 * i + 5 + i] = 1.0;
       if (phase_contact(self->ctx_.phase) == Contact::flight) J[11 * 4 + 9] = 1.0;
+      // sin/cos of α once: the α̇ columns reuse them, each α column recomputes one pair.
+      const Trig tr0 = trig_of(q_of(x));
       for (int j : {0, 1, 2, 5, 6, 7}) {
         State xh = x;
         xh[j] += 1.5e-8 * std::max(1.0, std::abs(x[j]));
         const double h = xh[j] - x[j];
-        (*this)(xh, f1, 0.0);
+        Trig tr = tr0;
+        if (j < 3) {
+          tr.s[j] = std::sin(xh[j]);
+          tr.c[j] = std::cos(xh[j]);
+        }
+        ++self->rhs_evals_;
+        derivative(self->ctx_, xh, f1, &tr);
         for (int i = 5; i < 11; ++i) J[11 * i + j] = (f1[i] - f0[i]) / h;
       }
     }
