@@ -177,22 +177,34 @@ TEST(FailureModes, StepLimitIsANumericalFailure) {
   expect_cli_failure("step_limit", "--set simulation.max_steps=10", 4, "step_limit");
 }
 
-// Non-finite state: the config accepts any positive finite gravity, and g = 1e300 overflows the
-// first step. (Every config value is finite, so this is the way in through a file.)
+// Non-finite state: the config accepts any positive finite gravity, and with dopri5 g = 1e300
+// overflows the first step. (Every config value is finite, so this is the way in through a file.)
+// With the default rosenbrock4_eigen the same g gives no NaN: from the upright rest state (18),
+// where gravity exerts no joint torque, the 5×5 solve with R_y ≈ 7.5e301 N loses the −12 N·m
+// crouch torque to round-off and the biped stands still until t_end (crouch_not_converged). So
+// this test names its stepper.
 TEST(FailureModes, NonFiniteStateIsANumericalFailure) {
   Params p = paper();
+  p.sim.integrator = Integrator::dopri5;
   p.biped.gravity = 1e300;
   const Result r = simulate(p);
   expect_failure(r, Status::non_finite, "non-finite state");
   EXPECT_TRUE(is_numerical_failure(r.status));
   EXPECT_EQ(r.events.back().name, "non_finite");
-  expect_cli_failure("non_finite", "--set biped.gravity=1e300", 4, "non_finite");
+  expect_cli_failure("non_finite", "--set biped.gravity=1e300 --set simulation.integrator=dopri5",
+                     4, "non_finite");
 }
 
+// Absurd but finite parameters end in a reported numerical failure (whichever stepper), never a
+// crash or a hang.
 TEST(FailureModes, HugeMassIsANumericalFailureNotACrash) {
   Params p = paper();
   p.biped.trunk.mass = 1e300;
-  EXPECT_EQ(simulate(p).status, Status::non_finite);
+  for (const Integrator i : {Integrator::rosenbrock4_eigen, Integrator::dopri5}) {
+    p.sim.integrator = i;
+    const Result r = simulate(p);
+    EXPECT_TRUE(is_numerical_failure(r.status)) << status_name(r.status) << ": " << r.message;
+  }
 }
 
 // pulling_ground could not be triggered through the configuration: 48 runs over touchdown knee
