@@ -65,7 +65,7 @@ int do_run(const RunOptions& o) {
     buf.append(h.data(), h.data() + h.size());
     sink = [&](const Sample& s) {
       append_timeseries_row(buf, s);
-      if (buf.size() > (1u << 20)) {
+      if (buf.size() > (1u << 16)) {  // flush in 64 KiB pieces: the buffer never regrows
         ts->write(std::string_view(buf.data(), buf.size()));
         buf.clear();
       }

@@ -1,6 +1,7 @@
 #include "csv_writer.hpp"
 
-#include <iterator>
+#include <fmt/compile.h>
+
 
 namespace jumpsim {
 
@@ -66,9 +67,10 @@ std::string timeseries_header() {
 }
 
 void append_timeseries_row(fmt::memory_buffer& out, const Sample& s) {
-  auto it = std::back_inserter(out);
-  it = fmt::format_to(it, "{},{}", tidy(s.t), phase_name(s.phase));
-  for (const Column& c : kColumns) it = fmt::format_to(it, ",{}", tidy(c.get(s)));
+  auto it = fmt::appender(out);  // writes straight into the buffer (no intermediate copy)
+  // Compiled format strings: the hot loop formats ~37 numbers a row without parsing a pattern.
+  it = fmt::format_to(it, FMT_COMPILE("{},{}"), tidy(s.t), phase_name(s.phase));
+  for (const Column& c : kColumns) it = fmt::format_to(it, FMT_COMPILE(",{}"), tidy(c.get(s)));
   *it++ = '\n';
 }
 
@@ -79,7 +81,7 @@ std::string events_header() {
 
 std::string events_csv(const std::vector<Event>& events) {
   fmt::memory_buffer out;
-  auto it = std::back_inserter(out);
+  auto it = fmt::appender(out);
   const std::string h = events_header();
   out.append(h.data(), h.data() + h.size());
   for (const Event& e : events) {
