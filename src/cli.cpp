@@ -143,10 +143,19 @@ void add_keys_command(CLI::App& app, int& exit_code) {
     const Params defaults;
     if (*markdown) {
       std::cout << "| key | unit | default | valid range | meaning |\n|---|---|---|---|---|\n";
+      // A '|' inside a cell would end it: escape it.
+      auto cell = [](const std::string& s) {
+        std::string out;
+        for (char ch : s) {
+          if (ch == '|') out += '\\';
+          out += ch;
+        }
+        return out;
+      };
       for (const KeySpec& k : config_schema())
         std::cout << fmt::format("| `{}` | {} | `{}` | {} | {} |\n", k.path,
                                  k.unit.empty() ? "—" : k.unit, get_value(defaults, k.path),
-                                 k.range, k.meaning);
+                                 cell(k.range), cell(k.meaning));
     } else {
       for (const KeySpec& k : config_schema())
         std::cout << fmt::format("{:32} {:>22} {:10} {}\n", k.path, get_value(defaults, k.path),
