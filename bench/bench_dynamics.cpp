@@ -49,8 +49,8 @@ void run_counted(benchmark::State& st, F&& body) {
   const long long a0 = g_allocs.load();
   for (auto _ : st) body();
   const long long a1 = g_allocs.load();
-  st.counters["allocs_per_call"] =
-      static_cast<double>(a1 - a0) / static_cast<double>(std::max<std::int64_t>(st.iterations(), 1));
+  st.counters["allocs_per_call"] = static_cast<double>(a1 - a0) /
+                                   static_cast<double>(std::max<std::int64_t>(st.iterations(), 1));
 }
 
 void BM_rhs(benchmark::State& st, Phase phase) {
@@ -79,10 +79,18 @@ void BM_constrained(benchmark::State& st, Contact contact) {
     benchmark::DoNotOptimize(a);
   });
 }
-void BM_fast_support(benchmark::State& st) { BM_constrained<constrained_dynamics>(st, Contact::support); }
-void BM_fast_flight(benchmark::State& st) { BM_constrained<constrained_dynamics>(st, Contact::flight); }
-void BM_5x5_support(benchmark::State& st) { BM_constrained<constrained_dynamics_5x5>(st, Contact::support); }
-void BM_5x5_flight(benchmark::State& st) { BM_constrained<constrained_dynamics_5x5>(st, Contact::flight); }
+void BM_fast_support(benchmark::State& st) {
+  BM_constrained<constrained_dynamics>(st, Contact::support);
+}
+void BM_fast_flight(benchmark::State& st) {
+  BM_constrained<constrained_dynamics>(st, Contact::flight);
+}
+void BM_5x5_support(benchmark::State& st) {
+  BM_constrained<constrained_dynamics_5x5>(st, Contact::support);
+}
+void BM_5x5_flight(benchmark::State& st) {
+  BM_constrained<constrained_dynamics_5x5>(st, Contact::flight);
+}
 BENCHMARK(BM_fast_support);
 BENCHMARK(BM_fast_flight);
 BENCHMARK(BM_5x5_support);

@@ -1,7 +1,8 @@
-// One whole jump (configs/paper.yaml) per iteration, for each integrator at its default tolerance and
-// at rtol 1e-10, with and without a time-series sink. Counters: steps, RHS evaluations, and the
+// One whole jump (configs/paper.yaml) per iteration, for each integrator at its default tolerance
+// and at rtol 1e-10, with and without a time-series sink. Counters: steps, RHS evaluations, and the
 // share of the time spent outside the right-hand side (guards, observe, invariant checks, dense
-// output), estimated by subtracting rhs_evals × the cost of one state_derivative call measured here.
+// output), estimated by subtracting rhs_evals × the cost of one state_derivative call measured
+// here.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -16,9 +17,7 @@ namespace {
 
 using namespace jumpsim;
 
-Params paper() {
-  return load_config_file(std::string(JUMPSIM_SOURCE_DIR) + "/configs/paper.yaml");
-}
+Params paper() { return load_config_file(std::string(JUMPSIM_SOURCE_DIR) + "/configs/paper.yaml"); }
 
 // Mean CPU cost of one support-phase state_derivative, ns (measured once per process).
 double rhs_ns() {
@@ -37,7 +36,9 @@ double rhs_ns() {
       benchmark::DoNotOptimize(dx);
     }
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &b);
-    return (1e9 * static_cast<double>(b.tv_sec - a.tv_sec) + static_cast<double>(b.tv_nsec - a.tv_nsec)) / n;
+    return (1e9 * static_cast<double>(b.tv_sec - a.tv_sec) +
+            static_cast<double>(b.tv_nsec - a.tv_nsec)) /
+           n;
   }();
   return ns;
 }
@@ -86,13 +87,13 @@ void BM_jump(benchmark::State& st, Integrator integ, double rtol, bool with_sink
 
 JUMP(dopri5_default, Integrator::dopri5, 0.0, false);
 JUMP(dopri5_default_sink, Integrator::dopri5, 0.0, true);
-JUMP(dopri5_rtol1e-10, Integrator::dopri5, 1e-10, false);
+JUMP(dopri5_rtol1e - 10, Integrator::dopri5, 1e-10, false);
 JUMP(bulirsch_stoer_default, Integrator::bulirsch_stoer, 0.0, false);
-JUMP(bulirsch_stoer_rtol1e-10, Integrator::bulirsch_stoer, 1e-10, false);
+JUMP(bulirsch_stoer_rtol1e - 10, Integrator::bulirsch_stoer, 1e-10, false);
 // rosenbrock4's recommended tolerance is 1e-7 (data/work_precision.csv): "default" means that.
 JUMP(rosenbrock4_default, Integrator::rosenbrock4, 1e-7, false);
 JUMP(rosenbrock4_eigen_default, Integrator::rosenbrock4_eigen, 1e-7, false);
 JUMP(rosenbrock4_eigen_default_sink, Integrator::rosenbrock4_eigen, 1e-7, true);
-JUMP(rosenbrock4_eigen_rtol1e-10, Integrator::rosenbrock4_eigen, 1e-10, false);
+JUMP(rosenbrock4_eigen_rtol1e - 10, Integrator::rosenbrock4_eigen, 1e-10, false);
 
 }  // namespace

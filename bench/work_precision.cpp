@@ -1,6 +1,6 @@
 // Work–precision table: every integrator over rtol = 1e-4 … 1e-12 (atol = rtol / 100) on the paper
-// jump. For each run: steps, RHS evaluations, median CPU time per jump, and the relative error of the
-// summary numbers against a reference run (dopri5, rtol 1e-12, atol 1e-14).
+// jump. For each run: steps, RHS evaluations, median CPU time per jump, and the relative error of
+// the summary numbers against a reference run (dopri5, rtol 1e-12, atol 1e-14).
 //
 // usage: work_precision [out.csv] [min_seconds_per_cell] [integrator]
 //        (default data/work_precision.csv, 0.2, all integrators; "-" as out.csv writes no file)
@@ -31,9 +31,12 @@ struct Key {
   const char* name;
   double Summary::*field;
 };
-const Key kKeys[] = {{"thrust_start", &Summary::thrust_start}, {"takeoff", &Summary::takeoff},
-                     {"apex", &Summary::apex},                 {"touchdown", &Summary::touchdown},
-                     {"max_com_rise", &Summary::max_com_rise}, {"R_y_peak", &Summary::R_y_peak},
+const Key kKeys[] = {{"thrust_start", &Summary::thrust_start},
+                     {"takeoff", &Summary::takeoff},
+                     {"apex", &Summary::apex},
+                     {"touchdown", &Summary::touchdown},
+                     {"max_com_rise", &Summary::max_com_rise},
+                     {"R_y_peak", &Summary::R_y_peak},
                      {"W_total", &Summary::W_total}};
 
 struct Integ {
@@ -44,7 +47,8 @@ struct Integ {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string out = argc > 1 ? argv[1] : std::string(JUMPSIM_SOURCE_DIR) + "/data/work_precision.csv";
+  const std::string out =
+      argc > 1 ? argv[1] : std::string(JUMPSIM_SOURCE_DIR) + "/data/work_precision.csv";
   const double min_s = argc > 2 ? std::stod(argv[2]) : 0.2;
   const std::string only = argc > 3 ? argv[3] : std::string();
   const Params base = load_config_file(std::string(JUMPSIM_SOURCE_DIR) + "/configs/paper.yaml");
@@ -68,10 +72,12 @@ int main(int argc, char** argv) {
     std::perror(out.c_str());
     return 1;
   }
-  std::fprintf(f, "integrator,rtol,atol,status,steps,rhs_evals,cpu_us_per_jump,rel_err_max_com_rise,"
-                  "rel_err_energy_total,rel_err_max_summary,worst_key\n");
-  std::printf("| integrator | rtol | steps | RHS evals | CPU µs/jump | rel err max_com_rise | "
-              "rel err W_total | max rel err (7 keys) |\n|---|---|---|---|---|---|---|---|\n");
+  std::fprintf(f,
+               "integrator,rtol,atol,status,steps,rhs_evals,cpu_us_per_jump,rel_err_max_com_rise,"
+               "rel_err_energy_total,rel_err_max_summary,worst_key\n");
+  std::printf(
+      "| integrator | rtol | steps | RHS evals | CPU µs/jump | rel err max_com_rise | "
+      "rel err W_total | max rel err (7 keys) |\n|---|---|---|---|---|---|---|---|\n");
   for (const Integ& in : integs) {
     if (!only.empty() && only != in.name) continue;
     for (int e = 4; e <= 12; ++e) {
@@ -111,6 +117,7 @@ int main(int argc, char** argv) {
     }
   }
   std::fclose(f);
-  std::printf("\nreference: dopri5 rtol 1e-12 atol 1e-14; atol = rtol/100; written %s\n", out.c_str());
+  std::printf("\nreference: dopri5 rtol 1e-12 atol 1e-14; atol = rtol/100; written %s\n",
+              out.c_str());
   return 0;
 }

@@ -1,10 +1,11 @@
 #include "cli.hpp"
 
+#include <fmt/format.h>
+
 #include <CLI/CLI.hpp>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
-#include <fmt/format.h>
 #include <iostream>
 
 #include "atomic_file.hpp"
@@ -120,8 +121,9 @@ int guarded(const std::string& command, const std::function<int()>& body) {
 
 void add_run_command(CLI::App& app, int& exit_code) {
   auto opts = std::make_shared<RunOptions>();
-  CLI::App* run = app.add_subcommand("run", "Simulate one jump and write its time series, events "
-                                            "and summary");
+  CLI::App* run = app.add_subcommand("run",
+                                     "Simulate one jump and write its time series, events "
+                                     "and summary");
   run->add_option("config", opts->config, "YAML configuration (SI units)")->required();
   run->add_option("--out,-o", opts->out, "output directory [out/<config stem>]");
   run->add_option("--set,-s", opts->sets,
@@ -129,15 +131,17 @@ void add_run_command(CLI::App& app, int& exit_code) {
                   "(repeatable)")
       ->type_name("KEY=VALUE");
   run->add_flag("--quiet,-q", opts->quiet, "print nothing but errors");
-  run->add_flag("--no-timeseries", opts->no_timeseries, "skip timeseries.csv (events and summary only)");
+  run->add_flag("--no-timeseries", opts->no_timeseries,
+                "skip timeseries.csv (events and summary only)");
   run->add_flag("--plot", opts->plot, "draw the figures (scripts/plot_run.py) after the run");
   run->callback([opts, &exit_code] { exit_code = guarded("run", [&] { return do_run(*opts); }); });
 }
 
 void add_keys_command(CLI::App& app, int& exit_code) {
   auto markdown = std::make_shared<bool>(false);
-  CLI::App* keys = app.add_subcommand("keys", "List every configuration key with its unit, "
-                                              "default and valid range");
+  CLI::App* keys = app.add_subcommand("keys",
+                                      "List every configuration key with its unit, "
+                                      "default and valid range");
   keys->add_flag("--markdown", *markdown, "as a Markdown table (the README's reference)");
   keys->callback([markdown, &exit_code] {
     const Params defaults;

@@ -15,11 +15,11 @@ namespace jumpsim {
 // Exit codes (README "Exit codes").
 enum ExitCode : int {
   kExitOk = 0,
-  kExitInternal = 1,  // a bug: an exception nobody expected
-  kExitUsage = 2,     // bad command line or configuration
-  kExitPhysical = 3,  // the simulation failed physically (no take-off, fall, ...)
-  kExitNumerical = 4, // the integration failed (non-finite state, step limit)
-  kExitIo = 5,        // an output could not be written
+  kExitInternal = 1,   // a bug: an exception nobody expected
+  kExitUsage = 2,      // bad command line or configuration
+  kExitPhysical = 3,   // the simulation failed physically (no take-off, fall, ...)
+  kExitNumerical = 4,  // the integration failed (non-finite state, step limit)
+  kExitIo = 5,         // an output could not be written
 };
 
 int run_cli(int argc, char** argv);

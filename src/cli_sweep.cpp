@@ -1,13 +1,13 @@
 // The design commands: sweep (a grid of runs → results.csv), merge (shards → results.csv), solve
 // (the value of one key that reaches a target metric) and optimize (the values that minimise a
 // metric, optionally with an equality constraint held by a nested solve).
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fmt/format.h>
 #include <iostream>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -40,8 +40,7 @@ std::string metric_names() {
 
 const Metric& require_metric(const std::string& option, const std::string& name) {
   const Metric* m = find_metric(name);
-  if (!m)
-    throw ConfigError(option, name, "", "unknown metric; expected one of: " + metric_names());
+  if (!m) throw ConfigError(option, name, "", "unknown metric; expected one of: " + metric_names());
   return *m;
 }
 
@@ -70,7 +69,8 @@ std::pair<const Metric*, double> parse_metric_target(const std::string& option,
                                                      const std::string& spec) {
   const auto eq = spec.find('=');
   if (eq == std::string::npos)
-    throw ConfigError(option + " '" + spec + "'", "", "", "expected METRIC=VALUE, e.g. max_com_rise_m=0.0913");
+    throw ConfigError(option + " '" + spec + "'", "", "",
+                      "expected METRIC=VALUE, e.g. max_com_rise_m=0.0913");
   const std::string name = spec.substr(0, eq);
   const Metric& m = require_metric(option, name);
   return {&m, require_number(option, name, spec.substr(eq + 1))};
@@ -162,8 +162,8 @@ void draw_progress(const SweepProgress& p) {
   const int width = 30;
   const int fill = p.total ? static_cast<int>(width * p.done / p.total) : width;
   std::cerr << fmt::format("\r[{:<{}}] {}/{} {:5.1f} runs/s ETA {:.0f} s   ",
-                           std::string(static_cast<std::size_t>(fill), '#'), width, p.done,
-                           p.total, rate, eta)
+                           std::string(static_cast<std::size_t>(fill), '#'), width, p.done, p.total,
+                           rate, eta)
             << std::flush;
   if (p.done == p.total) std::cerr << "\n";
 }
@@ -205,7 +205,8 @@ int do_sweep(const SweepOptions& o) {
   SweepInfo info;
   info.config = o.config;
   info.sets = o.sets;
-  for (const KeySpec& ks : config_schema()) info.params.emplace_back(ks.path, get_value(base, ks.path));
+  for (const KeySpec& ks : config_schema())
+    info.params.emplace_back(ks.path, get_value(base, ks.path));
   info.grid = grid;
   info.points_total = total;
   info.shard = shard;
@@ -265,12 +266,14 @@ int do_sweep(const SweepOptions& o) {
 
   if (!o.quiet) {
     std::string counts;
-    for (const auto& [s, c] : info.counts) counts += fmt::format("{}{} {}", counts.empty() ? "" : ", ", c, s);
+    for (const auto& [s, c] : info.counts)
+      counts += fmt::format("{}{} {}", counts.empty() ? "" : ", ", c, s);
     const unsigned used = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
-    std::cout << fmt::format("jumpsim sweep: {} points ({}) in {:.2f} s, {} threads, {:.1f} runs/s "
-                             "-> {}\n",
-                             jobs, counts.empty() ? "none" : counts, secs, used,
-                             secs > 0 ? static_cast<double>(jobs) / secs : 0.0, csv.string());
+    std::cout << fmt::format(
+        "jumpsim sweep: {} points ({}) in {:.2f} s, {} threads, {:.1f} runs/s "
+        "-> {}\n",
+        jobs, counts.empty() ? "none" : counts, secs, used,
+        secs > 0 ? static_cast<double>(jobs) / secs : 0.0, csv.string());
   }
   return kExitOk;
 }
@@ -318,9 +321,9 @@ int do_merge(const MergeOptions& o) {
     const fs::path j = sibling_json(f);
     if (auto t = read_points_total(j)) {
       if (total && *total != *t)
-        throw ConfigError("merge", "", "",
-                          fmt::format("{} says {} points, another shard's says {}", j.string(),
-                                      *t, *total));
+        throw ConfigError(
+            "merge", "", "",
+            fmt::format("{} says {} points, another shard's says {}", j.string(), *t, *total));
       total = t;
       some_json = j;
     }
@@ -340,8 +343,8 @@ int do_merge(const MergeOptions& o) {
       jf.commit();
     }
   if (!o.quiet)
-    std::cout << fmt::format("jumpsim merge: {} shard files, {} rows -> {}\n", files.size(),
-                             s.rows, (out_dir / "results.csv").string());
+    std::cout << fmt::format("jumpsim merge: {} shard files, {} rows -> {}\n", files.size(), s.rows,
+                             (out_dir / "results.csv").string());
   return kExitOk;
 }
 
@@ -397,7 +400,8 @@ int do_solve(const SolveCliOptions& o) {
     if (at && at->status == Status::ok)
       for (const char* name : {"max_com_rise_m", "energy_total_J", "takeoff_s", "touchdown_s"})
         if (name != metric->name)
-          std::cout << fmt::format("  at the solution: {} = {}\n", name, find_metric(name)->get(*at));
+          std::cout << fmt::format("  at the solution: {} = {}\n", name,
+                                   find_metric(name)->get(*at));
   }
   if (!o.out.empty()) {
     nlohmann::ordered_json j;
@@ -471,16 +475,19 @@ int do_optimize(const OptimizeCliOptions& o) {
     if (!o.adjust_bracket.empty())
       adjust_bracket = parse_interval("--adjust-bracket", o.adjust, o.adjust_bracket);
   }
-  if (!(o.tol > 0 && o.tol < 1)) throw ConfigError("--tol", "", number_text(o.tol), "expected 0 < tol < 1");
+  if (!(o.tol > 0 && o.tol < 1))
+    throw ConfigError("--tol", "", number_text(o.tol), "expected 0 < tol < 1");
 
-  double adjust_value = constraint ? *get_number(base, o.adjust) : 0;  // warm start of the nested solve
+  double adjust_value =
+      constraint ? *get_number(base, o.adjust) : 0;  // warm start of the nested solve
   std::string last_failure;
   int nested_evaluations = 0;
   // The adjust value that holds the constraint at x (nullopt when none is found).
   auto solve_adjust = [&](const std::vector<double>& x) -> std::optional<double> {
     Params p = base;
     try {
-      for (std::size_t i = 0; i < keys.size(); ++i) set_value(p, keys[i], number_text(x[i]), "search");
+      for (std::size_t i = 0; i < keys.size(); ++i)
+        set_value(p, keys[i], number_text(x[i]), "search");
     } catch (const ConfigError& e) {
       last_failure = e.what();
       return std::nullopt;
@@ -494,7 +501,8 @@ int do_optimize(const OptimizeCliOptions& o) {
       std::string why;
       const auto r = run_at(p, {o.adjust}, {y}, why);
       if (!r || r->status != Status::ok) {
-        last_failure = fmt::format("{}, {} = {}: {}", describe(keys, x), o.adjust, y, r ? r->message : why);
+        last_failure =
+            fmt::format("{}, {} = {}: {}", describe(keys, x), o.adjust, y, r ? r->message : why);
         return NAN;
       }
       return constraint->get(*r);
@@ -556,15 +564,16 @@ int do_optimize(const OptimizeCliOptions& o) {
       std::cout << fmt::format("{} = {}   (adjusted so that {} = {})\n", o.adjust, *y_opt,
                                constraint->name, constraint_value);
     std::cout << fmt::format("{} = {} (minimum)\n", objective.name, mr.value);
-    std::cout << fmt::format("method: {}; evaluations {}{}, iterations {}, cycles {}\n", method,
-                             mr.evaluations,
-                             constraint ? fmt::format(" (+{} runs in nested solves)", nested_evaluations)
-                                        : std::string(),
-                             mr.iterations, mr.cycles);
+    std::cout << fmt::format(
+        "method: {}; evaluations {}{}, iterations {}, cycles {}\n", method, mr.evaluations,
+        constraint ? fmt::format(" (+{} runs in nested solves)", nested_evaluations)
+                   : std::string(),
+        mr.iterations, mr.cycles);
     if (at && at->status == Status::ok)
       for (const char* name : {"max_com_rise_m", "energy_total_J"})
         if (name != objective.name)
-          std::cout << fmt::format("  at the optimum: {} = {}\n", name, find_metric(name)->get(*at));
+          std::cout << fmt::format("  at the optimum: {} = {}\n", name,
+                                   find_metric(name)->get(*at));
   }
   if (!o.out.empty()) {
     nlohmann::ordered_json j;
@@ -664,8 +673,9 @@ void add_sweep_commands(CLI::App& app, int& exit_code) {
   {
     auto o = std::make_shared<OptimizeCliOptions>();
     CLI::App* c = app.add_subcommand(
-        "optimize", "Minimise a metric over one or more keys (Brent; coordinate-wise Brent for "
-                    "several), optionally holding another metric by adjusting a key");
+        "optimize",
+        "Minimise a metric over one or more keys (Brent; coordinate-wise Brent for "
+        "several), optionally holding another metric by adjusting a key");
     c->add_option("config", o->config, "YAML configuration (SI units)")->required();
     c->add_option("--minimize,-m", o->minimize, "metric to minimise, e.g. energy_total_J")
         ->required()

@@ -6,16 +6,16 @@
 namespace jumpsim {
 
 struct ControlParams {
-  double kp = 40000.0;                        // k_p of (19), N·m/rad
-  double kv = 4000.0;                         // k_v of (19), N·m·s/rad
-  double crouch_knee_angle = 2.36;            // φb^d while crouching, rad
-  double crouch_torque_floor = -12.0;         // lower limit of the crouch knee torque, N·m
-  double switch_delta = 5.0e-4;               // Δ of the crouch → thrust test, rad²
-  double switch_gamma = 5.0;                  // γ of that test, s²
-  double thrust_torque = 300.0;               // Γbp of (20), N·m
-  double touchdown_knee_angle = 2.53;         // φb^d from the apex to touchdown, rad
+  double kp = 40000.0;                             // k_p of (19), N·m/rad
+  double kv = 4000.0;                              // k_v of (19), N·m·s/rad
+  double crouch_knee_angle = 2.36;                 // φb^d while crouching, rad
+  double crouch_torque_floor = -12.0;              // lower limit of the crouch knee torque, N·m
+  double switch_delta = 5.0e-4;                    // Δ of the crouch → thrust test, rad²
+  double switch_gamma = 5.0;                       // γ of that test, s²
+  double thrust_torque = 300.0;                    // Γbp of (20), N·m
+  double touchdown_knee_angle = 2.53;              // φb^d from the apex to touchdown, rad
   double straight_knee_angle = 3.141592653589793;  // φb^d after take-off and touchdown, rad
-  double torque_limit = 0.0;                  // optional |Γb_act| limit outside the crouch, N·m (0 = off)
+  double torque_limit = 0.0;  // optional |Γb_act| limit outside the crouch, N·m (0 = off)
 };
 
 struct SpringParams {
@@ -43,7 +43,8 @@ inline double hip_spring_torque(const SpringParams& s, double phi_c) {
 // Energy stored in both springs, ½ k (π − φ)², J.
 double spring_energy(const SpringParams& s, double phi_b, double phi_c);
 
-// Crouch → thrust test of Section 2.4: Δ − [(φb − φb^d)² + γ φ̇b²]; the switch is where it turns positive.
+// Crouch → thrust test of Section 2.4: Δ − [(φb − φb^d)² + γ φ̇b²]; the switch is where it turns
+// positive.
 double thrust_switch_margin(const ControlParams& c, double phi_b, double dphi_b);
 
 }  // namespace jumpsim

@@ -2,7 +2,6 @@
 
 #include <fmt/compile.h>
 
-
 namespace jumpsim {
 
 namespace {
@@ -87,10 +86,10 @@ std::string events_csv(const std::vector<Event>& events) {
   for (const Event& e : events) {
     const Sample& s = e.after;
     it = fmt::format_to(it, "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", e.name,
-                        tidy(e.t), phase_name(e.from), phase_name(e.to), tidy(s.q[0]),
-                        tidy(s.q[1]), tidy(s.q[2]), tidy(s.q[4]), tidy(s.qd[4]), tidy(s.phi_b),
-                        tidy(s.phi_c), tidy(s.G.y), tidy(s.G.dy), tidy(s.com_rise), tidy(s.R_y),
-                        tidy(s.Gamma_b), tidy(s.Gamma_c), tidy(s.W));
+                        tidy(e.t), phase_name(e.from), phase_name(e.to), tidy(s.q[0]), tidy(s.q[1]),
+                        tidy(s.q[2]), tidy(s.q[4]), tidy(s.qd[4]), tidy(s.phi_b), tidy(s.phi_c),
+                        tidy(s.G.y), tidy(s.G.dy), tidy(s.com_rise), tidy(s.R_y), tidy(s.Gamma_b),
+                        tidy(s.Gamma_c), tidy(s.W));
   }
   return fmt::to_string(out);
 }

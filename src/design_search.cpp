@@ -1,13 +1,12 @@
 #include "design_search.hpp"
 
-#include <nlopt.hpp>
-
 #include <algorithm>
 #include <boost/math/tools/minima.hpp>
 #include <boost/math/tools/toms748_solve.hpp>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
-#include <charconv>
+#include <nlopt.hpp>
 #include <string_view>
 #include <type_traits>
 
@@ -83,13 +82,13 @@ RootResult solve_for_target(const ScalarFunction& f, const RootOptions& o) {
     gb = g(b);
     if (std::isnan(ga) || std::isnan(gb)) {
       r.message = format("the metric is undefined at the bracket end {} (the run failed)",
-                              std::isnan(ga) ? a : b);
+                         std::isnan(ga) ? a : b);
       return done();
     }
     if (ga * gb > 0) {
-      r.message = format(
-          "no sign change in the bracket: f({}) = {}, f({}) = {}, target {} (both {} it)", a,
-          ga + o.target, b, gb + o.target, o.target, ga > 0 ? "above" : "below");
+      r.message =
+          format("no sign change in the bracket: f({}) = {}, f({}) = {}, target {} (both {} it)", a,
+                 ga + o.target, b, gb + o.target, o.target, ga > 0 ? "above" : "below");
       return done();
     }
   } else {
@@ -132,8 +131,7 @@ RootResult solve_for_target(const ScalarFunction& f, const RootOptions& o) {
       r.message = format(
           "could not bracket the target {} from {}: searched [{}, {}] ({}), the metric stays {} "
           "it; give --bracket",
-          o.target, x0, dn_x, up_x,
-          up_open || dn_open ? "expansion limit" : "runs fail beyond",
+          o.target, x0, dn_x, up_x, up_open || dn_open ? "expansion limit" : "runs fail beyond",
           g0 > 0 ? "above" : "below");
       return done();
     }
@@ -149,7 +147,8 @@ RootResult solve_for_target(const ScalarFunction& f, const RootOptions& o) {
     return v;
   };
   auto stop = [&](double lo, double hi) {
-    return best_err <= tol || std::abs(hi - lo) <= o.x_rel_tol * std::max(std::abs(lo), std::abs(hi));
+    return best_err <= tol ||
+           std::abs(hi - lo) <= o.x_rel_tol * std::max(std::abs(lo), std::abs(hi));
   };
   std::uintmax_t iters = static_cast<std::uintmax_t>(std::max(o.max_iterations, 1));
   try {
@@ -158,9 +157,10 @@ RootResult solve_for_target(const ScalarFunction& f, const RootOptions& o) {
     r.hi = br.second;
   } catch (const Undefined& u) {
     r.iterations = static_cast<int>(iters);
-    r.message = format("the metric is undefined at {} inside the bracket [{}, {}] (the run "
-                            "failed there)",
-                            u.x, a, b);
+    r.message = format(
+        "the metric is undefined at {} inside the bracket [{}, {}] (the run "
+        "failed there)",
+        u.x, a, b);
     return done();
   } catch (const std::exception& e) {
     r.message = std::string("TOMS 748 failed: ") + e.what();
@@ -169,9 +169,10 @@ RootResult solve_for_target(const ScalarFunction& f, const RootOptions& o) {
   r.iterations = static_cast<int>(iters);
   done();
   if (!r.converged)
-    r.message = format("the bracket closed to [{}, {}] with |f − target| = {} > tol {} (f is "
-                            "discontinuous there, or the tolerance is below the metric's noise)",
-                            r.lo, r.hi, best_err, tol);
+    r.message = format(
+        "the bracket closed to [{}, {}] with |f − target| = {} > tol {} (f is "
+        "discontinuous there, or the tolerance is below the metric's noise)",
+        r.lo, r.hi, best_err, tol);
   return r;
 }
 
@@ -233,11 +234,9 @@ MinimizeResult minimize_box(const VectorFunction& f, const std::vector<Interval>
     opt.set_lower_bounds(lo);
     opt.set_upper_bounds(hi);
     using Eval = decltype(eval);
-    opt.set_min_objective(
-        [](const std::vector<double>& p, std::vector<double>& /*grad*/, void* data) {
-          return (*static_cast<Eval*>(data))(p);
-        },
-        &eval);
+    opt.set_min_objective([](const std::vector<double>& p, std::vector<double>& /*grad*/,
+                             void* data) { return (*static_cast<Eval*>(data))(p); },
+                          &eval);
     opt.set_xtol_rel(o.x_rel_tol);
     opt.set_ftol_rel(o.f_rel_tol);
     opt.set_maxeval(o.max_iterations * o.max_cycles);

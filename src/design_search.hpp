@@ -16,23 +16,23 @@ namespace jumpsim {
 using ScalarFunction = std::function<double(double)>;
 
 struct RootOptions {
-  double target = 0;                               // find x with f(x) = target
+  double target = 0;                                 // find x with f(x) = target
   std::optional<std::pair<double, double>> bracket;  // [lo, hi] given, else expand from `start`
-  double start = 0;                                // where the expansion starts
-  double initial_step = 0;                         // first expansion step; 0: 10 % of |start| (1 if 0)
-  int max_expansions = 30;                         // doublings of the step, each way
-  double tol = 0;    // |f(x) − target| ≤ tol ends the search; 0: 1e-9·max(|target|, 1e-300)
-  double x_rel_tol = 1e-13;                        // or a bracket this narrow (relative)
-  int max_iterations = 100;                        // of TOMS 748
+  double start = 0;                                  // where the expansion starts
+  double initial_step = 0;  // first expansion step; 0: 10 % of |start| (1 if 0)
+  int max_expansions = 30;  // doublings of the step, each way
+  double tol = 0;  // |f(x) − target| ≤ tol ends the search; 0: 1e-9·max(|target|, 1e-300)
+  double x_rel_tol = 1e-13;  // or a bracket this narrow (relative)
+  int max_iterations = 100;  // of TOMS 748
 };
 
 struct RootResult {
-  bool converged = false;  // |value − target| ≤ tol
-  double x = std::numeric_limits<double>::quiet_NaN();      // best point found
-  double value = std::numeric_limits<double>::quiet_NaN();  // f(x)
+  bool converged = false;                                         // |value − target| ≤ tol
+  double x = std::numeric_limits<double>::quiet_NaN();            // best point found
+  double value = std::numeric_limits<double>::quiet_NaN();        // f(x)
   double lo = std::numeric_limits<double>::quiet_NaN(), hi = lo;  // bracket handed to TOMS 748
-  int iterations = 0;   // TOMS 748 iterations
-  int evaluations = 0;  // calls of f, bracketing included
+  int iterations = 0;                                             // TOMS 748 iterations
+  int evaluations = 0;                                            // calls of f, bracketing included
   std::string message;  // why not converged ("" when converged)
 };
 
@@ -46,10 +46,10 @@ struct Interval {
 };
 
 struct MinimizeOptions {
-  double x_rel_tol = 1e-6;  // Brent's relative tolerance on x (bits = −log2 of it)
-  int max_iterations = 200; // per one-dimensional Brent search
-  int max_cycles = 30;      // several variables: evaluation limit = max_iterations · max_cycles
-  double f_rel_tol = 1e-9;  // a cycle that improves f by less than this (relative) ends the search
+  double x_rel_tol = 1e-6;   // Brent's relative tolerance on x (bits = −log2 of it)
+  int max_iterations = 200;  // per one-dimensional Brent search
+  int max_cycles = 30;       // several variables: evaluation limit = max_iterations · max_cycles
+  double f_rel_tol = 1e-9;   // a cycle that improves f by less than this (relative) ends the search
 };
 
 struct MinimizeResult {

@@ -9,7 +9,8 @@ inline double drive_power(double Gamma_b_act, double dphi_b, double Gamma_c_act,
   return (pb < 0 ? -pb : pb) + (pc < 0 ? -pc : pc);
 }
 
-// Energy (26) of the impulsive hip torque I_Γc at touchdown, J; dphi_c_minus/plus are φ̇c before/after.
+// Energy (26) of the impulsive hip torque I_Γc at touchdown, J; dphi_c_minus/plus are φ̇c
+// before/after.
 double impact_energy(double I_Gamma_c, double dphi_c_minus, double dphi_c_plus);
 
 }  // namespace jumpsim

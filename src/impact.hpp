@@ -10,9 +10,9 @@
 namespace jumpsim {
 
 struct ImpactResult {
-  Vec5 qd_plus;        // q̇⁺, rad/s and m/s
-  double I_Ry;         // vertical impulse of the ground, N·s (> 0 for a ground that pushes)
-  double I_Gamma_c;    // impulsive hip torque, N·m·s
+  Vec5 qd_plus;      // q̇⁺, rad/s and m/s
+  double I_Ry;       // vertical impulse of the ground, N·s (> 0 for a ground that pushes)
+  double I_Gamma_c;  // impulsive hip torque, N·m·s
 };
 
 ImpactResult touchdown_impact(const Model& m, const Vec5& q, const Vec5& qd_minus);

@@ -62,8 +62,8 @@ Mat5 coriolis_matrix(const Model& m, const Vec5& q) {
 
 Vec5 gravity_vector(const Model& m, const Vec5& q) {
   Vec5 G;
-  G << -m.K1 * m.g * std::sin(q[0]), -m.K2 * m.g * std::sin(q[1]), -m.K3 * m.g * std::sin(q[2]), 0.0,
-      m.M * m.g;
+  G << -m.K1 * m.g * std::sin(q[0]), -m.K2 * m.g * std::sin(q[1]), -m.K3 * m.g * std::sin(q[2]),
+      0.0, m.M * m.g;
   return G;
 }
 
@@ -107,9 +107,9 @@ CentreOfMass centre_of_mass(const Model& m, const Vec5& q, const Vec5& qd) {
   const double s1 = std::sin(q[0]), s2 = std::sin(q[1]), s3 = std::sin(q[2]);
   const double c1 = std::cos(q[0]), c2 = std::cos(q[1]), c3 = std::cos(q[2]);
   CentreOfMass G;
-  G.x = q[3] - (m.K1 * s1 + m.K2 * s2 + m.K3 * s3) / m.M;                                  // (6)
+  G.x = q[3] - (m.K1 * s1 + m.K2 * s2 + m.K3 * s3) / m.M;  // (6)
   G.y = q[4] + (m.K1 * c1 + m.K2 * c2 + m.K3 * c3) / m.M;
-  G.dx = qd[3] - (m.K1 * c1 * qd[0] + m.K2 * c2 * qd[1] + m.K3 * c3 * qd[2]) / m.M;        // (9)
+  G.dx = qd[3] - (m.K1 * c1 * qd[0] + m.K2 * c2 * qd[1] + m.K3 * c3 * qd[2]) / m.M;  // (9)
   G.dy = qd[4] - (m.K1 * s1 * qd[0] + m.K2 * s2 * qd[1] + m.K3 * s3 * qd[2]) / m.M;
   return G;
 }
@@ -119,7 +119,8 @@ double kinetic_energy(const Model& m, const Vec5& q, const Vec5& qd) {
 }
 
 double potential_energy(const Model& m, const Vec5& q) {
-  const double yG = q[4] + (m.K1 * std::cos(q[0]) + m.K2 * std::cos(q[1]) + m.K3 * std::cos(q[2])) / m.M;
+  const double yG =
+      q[4] + (m.K1 * std::cos(q[0]) + m.K2 * std::cos(q[1]) + m.K3 * std::cos(q[2])) / m.M;
   return m.M * m.g * yG;
 }
 

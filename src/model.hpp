@@ -1,9 +1,9 @@
-// The three-link planar biped of Aoustin & Formalskii: parameters, kinematics and the matrices D, C, E
-// of the equations of motion (1), (3) and the Appendix.
+// The three-link planar biped of Aoustin & Formalskii: parameters, kinematics and the matrices D,
+// C, E of the equations of motion (1), (3) and the Appendix.
 //
-// Coordinates q = (α1, α2, α3, x, y): α_i is the absolute angle of link i from the vertical, positive
-// counter-clockwise (the distal end of an upright link moves toward −X); (x, y) is the leg tip a.
-// Link 1 = coupled shins ab, 2 = coupled thighs bc, 3 = trunk cd.
+// Coordinates q = (α1, α2, α3, x, y): α_i is the absolute angle of link i from the vertical,
+// positive counter-clockwise (the distal end of an upright link moves toward −X); (x, y) is the leg
+// tip a. Link 1 = coupled shins ab, 2 = coupled thighs bc, 3 = trunk cd.
 #pragma once
 
 #include <Eigen/Core>
@@ -65,9 +65,9 @@ inline double hip_rate(const Vec5& qd) { return qd[1] - qd[2]; }   // φ̇c, rad
 
 // Joint and centre-of-mass positions of every link (forward kinematics, Fig. 2).
 struct Pose {
-  Vec2 a, b, c, d;     // leg tip, knee, hip, head, m
-  Vec2 G1, G2, G3;     // centres of mass of the links, m
-  Vec2 G;              // centre of mass of the biped, m
+  Vec2 a, b, c, d;  // leg tip, knee, hip, head, m
+  Vec2 G1, G2, G3;  // centres of mass of the links, m
+  Vec2 G;           // centre of mass of the biped, m
 };
 Pose forward_kinematics(const Model& m, const Vec5& q);
 

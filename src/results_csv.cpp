@@ -190,13 +190,13 @@ struct ShardReader {
   std::filesystem::path path;
   std::ifstream in;
   std::optional<std::pair<std::size_t, std::size_t>> kn;  // from the file name
-  std::size_t line = 1;          // line of the current record
-  std::size_t index = 0;         // of the current row
-  std::string rest;              // the row after "index,"
+  std::size_t line = 1;                                   // line of the current record
+  std::size_t index = 0;                                  // of the current row
+  std::string rest;                                       // the row after "index,"
   std::string status;
   bool has_row = false;
-  std::size_t fields = 0;        // per row, from the header
-  std::size_t status_col = 0;    // in the row without the index
+  std::size_t fields = 0;      // per row, from the header
+  std::size_t status_col = 0;  // in the row without the index
 
   std::string where() const { return fmt::format("{}:{}", path.string(), line); }
 
@@ -221,13 +221,15 @@ struct ShardReader {
         throw MergeError(fmt::format("{}: index '{}' is not a whole number", where(), ix));
       const std::size_t v = std::stoull(ix);
       if (has_index_ && v <= index)
-        throw MergeError(fmt::format("{}: index {} after {}: rows must be in increasing index "
-                                     "order ({})",
-                                     where(), v, index, v == index ? "duplicate index" : "unsorted"));
+        throw MergeError(
+            fmt::format("{}: index {} after {}: rows must be in increasing index "
+                        "order ({})",
+                        where(), v, index, v == index ? "duplicate index" : "unsorted"));
       if (kn && v % kn->second != kn->first)
-        throw MergeError(fmt::format("{}: index {} does not belong to shard {} of {} (index mod {} "
-                                     "must be {})",
-                                     where(), v, kn->first, kn->second, kn->second, kn->first));
+        throw MergeError(
+            fmt::format("{}: index {} does not belong to shard {} of {} (index mod {} "
+                        "must be {})",
+                        where(), v, kn->first, kn->second, kn->second, kn->first));
       index = v;
       has_index_ = true;
       rest = rec.substr(ix.size() + 1);
@@ -268,9 +270,10 @@ MergeSummary merge_shards(const std::vector<std::filesystem::path>& files,
     std::string h;
     if (!read_csv_record(r->in, h)) throw MergeError(fmt::format("{}: empty file", p.string()));
     if (h.rfind("index,", 0) != 0)
-      throw MergeError(fmt::format("{}:1: the header does not start with 'index,' (not a shard "
-                                   "file)",
-                                   p.string()));
+      throw MergeError(
+          fmt::format("{}:1: the header does not start with 'index,' (not a shard "
+                      "file)",
+                      p.string()));
     if (shard_header.empty()) {
       shard_header = h;
     } else if (h != shard_header) {
@@ -284,8 +287,7 @@ MergeSummary merge_shards(const std::vector<std::filesystem::path>& files,
       throw MergeError(fmt::format("{}:1: malformed header: {}", p.string(), e.what()));
     }
     const auto st = std::find(cols.begin(), cols.end(), "status");
-    if (st == cols.end())
-      throw MergeError(fmt::format("{}:1: no 'status' column", p.string()));
+    if (st == cols.end()) throw MergeError(fmt::format("{}:1: no 'status' column", p.string()));
     r->fields = cols.size();
     r->status_col = static_cast<std::size_t>(st - cols.begin()) - 1;
     r->advance();
@@ -298,9 +300,8 @@ MergeSummary merge_shards(const std::vector<std::filesystem::path>& files,
         throw MergeError(fmt::format("{} is given twice", readers[i]->path.string()));
   if (shard_n)
     for (std::size_t k = 0; k < *shard_n; ++k) {
-      const bool have = std::any_of(readers.begin(), readers.end(), [&](const auto& r) {
-        return r->kn && r->kn->first == k;
-      });
+      const bool have = std::any_of(readers.begin(), readers.end(),
+                                    [&](const auto& r) { return r->kn && r->kn->first == k; });
       if (!have && shard_size(expected_total.value_or(*shard_n), k, *shard_n) > 0)
         throw MergeError(fmt::format("shard {} of {} is missing ({} not found)", k, *shard_n,
                                      shard_file_name(k, *shard_n)));
@@ -334,9 +335,10 @@ MergeSummary merge_shards(const std::vector<std::filesystem::path>& files,
     if (r->has_row) heads.push(r);
   }
   if (expected_total && expected < *expected_total)
-    throw MergeError(fmt::format("indices {}..{} are missing (the sweep has {} points, the shards "
-                                 "hold {})",
-                                 expected, *expected_total - 1, *expected_total, expected));
+    throw MergeError(
+        fmt::format("indices {}..{} are missing (the sweep has {} points, the shards "
+                    "hold {})",
+                    expected, *expected_total - 1, *expected_total, expected));
   s.rows = expected;
   out.commit();
   return s;

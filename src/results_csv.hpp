@@ -5,6 +5,8 @@
 // is an empty field, the message is quoted as RFC 4180 asks when it needs to be.
 #pragma once
 
+#include <fmt/format.h>
+
 #include <cstddef>
 #include <filesystem>
 #include <map>
@@ -14,8 +16,6 @@
 #include <string_view>
 #include <utility>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "atomic_file.hpp"
 #include "sweep.hpp"
@@ -71,7 +71,7 @@ std::optional<std::size_t> count_rows_if_header(const std::filesystem::path& fil
 
 struct MergeSummary {
   std::size_t rows = 0;
-  std::string header;                        // of the merged file (no index column)
+  std::string header;                         // of the merged file (no index column)
   std::map<std::string, std::size_t> counts;  // rows by status
 };
 
@@ -93,8 +93,8 @@ struct SweepInfo {
   std::vector<std::string> sets;                            // --set overrides
   std::vector<std::pair<std::string, std::string>> params;  // every key, base values (text)
   Grid grid;
-  std::size_t points_total = 0;                             // of the whole grid
-  std::optional<std::pair<std::size_t, std::size_t>> shard; // K, N
+  std::size_t points_total = 0;                              // of the whole grid
+  std::optional<std::pair<std::size_t, std::size_t>> shard;  // K, N
   std::size_t points_in_file = 0;
   std::map<std::string, std::size_t> counts;
 };

@@ -1,4 +1,5 @@
-// odeint's stepper copy constructors trip g++ 12's uninitialised-use analysis (see toolchain notes).
+// odeint's stepper copy constructors trip g++ 12's uninitialised-use analysis (see toolchain
+// notes).
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #pragma GCC diagnostic ignored "-Wuninitialized"
 
@@ -91,8 +92,8 @@ void derivative(const PhaseContext& ctx, const State& x, State& dxdt, const Trig
   const Point pt = solve_point(ctx, x, tr);
   const bool flight = phase_contact(ctx.phase) == Contact::flight;
   for (int i = 0; i < 3; ++i) dxdt[i] = x[5 + i];
-  dxdt[3] = 0.0;                      // x ≡ 0 in every phase
-  dxdt[4] = flight ? x[9] : 0.0;      // y ≡ 0 in support
+  dxdt[3] = 0.0;                  // x ≡ 0 in every phase
+  dxdt[4] = flight ? x[9] : 0.0;  // y ≡ 0 in support
   for (int i = 0; i < 5; ++i) dxdt[5 + i] = pt.acc.qdd[i];
   dxdt[10] = drive_power(pt.Gamma_b_act, pt.dphi_b, pt.Gamma_c_act, pt.dphi_c);  // (24)
 }
@@ -138,8 +139,17 @@ Sample evaluate(const PhaseContext& ctx, double t, const State& x) {
 
 namespace {
 
-enum class Guard { floor_off, floor_on, thrust_switch, unplanned_takeoff, takeoff, apex, foot_apex,
-                   touchdown, liftoff };
+enum class Guard {
+  floor_off,
+  floor_on,
+  thrust_switch,
+  unplanned_takeoff,
+  takeoff,
+  apex,
+  foot_apex,
+  touchdown,
+  liftoff
+};
 constexpr int kGuardCount = 9;
 
 const char* guard_event_name(Guard g) {
@@ -254,8 +264,9 @@ std::pair<double, double> power_residual(const PhaseContext& ctx, const State& x
 
 std::string describe_state(const Sample& s) {
   char buf[256];
-  std::snprintf(buf, sizeof buf, "t = %.6f s, phi_b = %.6f rad, y = %.6g m, y_G = %.6f m, R_y = %.6g N",
-                s.t, s.phi_b, s.q[4], s.G.y, s.R_y);
+  std::snprintf(buf, sizeof buf,
+                "t = %.6f s, phi_b = %.6f rad, y = %.6g m, y_G = %.6f m, R_y = %.6g N", s.t,
+                s.phi_b, s.q[4], s.G.y, s.R_y);
   return buf;
 }
 
@@ -264,7 +275,9 @@ template <class Stepper>
 class Runner {
  public:
   Runner(const Params& params, Stepper stepper, const SampleSink& sink)
-      : params_(params), model_(make_model(params.biped)), stepper_(std::move(stepper)),
+      : params_(params),
+        model_(make_model(params.biped)),
+        stepper_(std::move(stepper)),
         sink_(sink) {
     ctx_ = PhaseContext{&model_, &params_, Phase::crouch, false};
   }
@@ -274,8 +287,8 @@ class Runner {
     State x = initial_state();
     // The limiter is active from the start if the PD asks for less than the floor.
     const ControlParams& c = params_.control;
-    ctx_.floor_active = pd_torque(c, knee_angle(q_of(x)), c.crouch_knee_angle, 0.0) <
-                        c.crouch_torque_floor;
+    ctx_.floor_active =
+        pd_torque(c, knee_angle(q_of(x)), c.crouch_knee_angle, 0.0) < c.crouch_torque_floor;
     double t = 0.0;
     const Sample s0 = evaluate(ctx_, t, x);
     y_G0_ = s0.G.y;
@@ -289,8 +302,8 @@ class Runner {
     try {
       while (result_.status == Status::ok && !done_) {
         if (sum().steps >= o.max_steps) {
-          fail(Status::step_limit,
-               "step-count limit (simulation.max_steps) exceeded", current_sample());
+          fail(Status::step_limit, "step-count limit (simulation.max_steps) exceeded",
+               current_sample());
           break;
         }
         const auto [t0, t1] = stepper_.do_step(std::ref(system_));
@@ -385,8 +398,8 @@ class Runner {
     const double Rm = R_at(0.5 * (t0 + t1));
     const int bits = 40;
     if ((s0 > 0 && s1 < 0) || Rm > std::max(R0, R1)) {
-      auto r = boost::math::tools::brent_find_minima([&](double t) { return -R_at(t); }, t0, t1,
-                                                     bits);
+      auto r =
+          boost::math::tools::brent_find_minima([&](double t) { return -R_at(t); }, t0, t1, bits);
       observe_R_y(ctx_.phase, -r.second);
     }
     if ((s0 < 0 && s1 > 0) || Rm < std::min(R0, R1)) {
@@ -502,7 +515,7 @@ class Runner {
     const Sample after = evaluate(ctx_, t, x);
     phase_W0_ = x[10];
     record_event(name, t, from, to, before, after);
-    emit(after);  // the state is continuous here; only the torques jump
+    emit(after);     // the state is continuous here; only the torques jump
     observe(after);  // R_y jumps with the torque: its value just after the switch counts too
     restart(x, t);
     last_R_y_ = after.R_y;
@@ -527,7 +540,8 @@ class Runner {
         return;
       case Guard::unplanned_takeoff:
         fail(Status::unplanned_takeoff,
-             "the ground reaction reached zero during the crouch (raise control.crouch.torque_floor)",
+             "the ground reaction reached zero during the crouch (raise "
+             "control.crouch.torque_floor)",
              s);
         return;
       case Guard::takeoff:
@@ -607,8 +621,10 @@ class Runner {
              s, false);
         break;
       case Phase::thrust:
-        fail(Status::no_takeoff, "the ground reaction never reached zero during the thrust "
-             "(control.thrust_torque too small?)", s, false);
+        fail(Status::no_takeoff,
+             "the ground reaction never reached zero during the thrust "
+             "(control.thrust_torque too small?)",
+             s, false);
         break;
       case Phase::flight_ascent:
       case Phase::flight_descent:
@@ -742,8 +758,8 @@ Result simulate(const Params& params, const SampleSink& sink) {
     }
     case Integrator::dopri5:
     default: {
-      auto stepper =
-          odeint::make_dense_output(o.atol, o.rtol, o.max_step, odeint::runge_kutta_dopri5<State>());
+      auto stepper = odeint::make_dense_output(o.atol, o.rtol, o.max_step,
+                                               odeint::runge_kutta_dopri5<State>());
       Runner<decltype(stepper)> r(params, stepper, sink);
       return r.run();
     }

@@ -1,5 +1,5 @@
-// The whole jump as a hybrid system: phases, guards located on dense output, the impact map, and the
-// results (samples streamed to a sink, events and a summary kept).
+// The whole jump as a hybrid system: phases, guards located on dense output, the impact map, and
+// the results (samples streamed to a sink, events and a summary kept).
 #pragma once
 
 #include <array>
@@ -15,9 +15,9 @@
 namespace jumpsim {
 
 enum class Integrator {
-  dopri5,          // Dormand–Prince 5(4), dense output (explicit)
-  bulirsch_stoer,  // extrapolation, dense output (explicit)
-  rosenbrock4,     // Kaps–Rentrop 4(3), linearly implicit (stiff), dense output: odeint/uBLAS
+  dopri5,             // Dormand–Prince 5(4), dense output (explicit)
+  bulirsch_stoer,     // extrapolation, dense output (explicit)
+  rosenbrock4,        // Kaps–Rentrop 4(3), linearly implicit (stiff), dense output: odeint/uBLAS
   rosenbrock4_eigen,  // the same method and controller on fixed-size Eigen types (no heap)
 };
 enum class ContactModel {
@@ -26,15 +26,15 @@ enum class ContactModel {
 };
 
 struct SimOptions {
-  double t_end = 1.8;             // s
+  double t_end = 1.8;  // s
   // Default chosen from the work–precision table (README): the cheapest setting whose summary is
   // within 1e-6 of an rtol 1e-12 run.
   Integrator integrator = Integrator::rosenbrock4_eigen;
-  double rtol = 1.0e-7;           // relative tolerance of the stepper
-  double atol = 1.0e-9;           // absolute tolerance of the stepper
-  double sample_rate = 1000.0;    // rows of the time series per second, Hz
-  double max_step = 0.01;         // largest step, s (guards that cross twice within one step are missed)
-  double event_tol = 1.0e-12;     // width of the bracket that locates an event, s
+  double rtol = 1.0e-7;         // relative tolerance of the stepper
+  double atol = 1.0e-9;         // absolute tolerance of the stepper
+  double sample_rate = 1000.0;  // rows of the time series per second, Hz
+  double max_step = 0.01;  // largest step, s (guards that cross twice within one step are missed)
+  double event_tol = 1.0e-12;        // width of the bracket that locates an event, s
   std::int64_t max_steps = 2000000;  // step-count limit (odeint max_step_checker semantics)
   ContactModel contact = ContactModel::bilateral;
 };
@@ -52,23 +52,23 @@ using State = std::array<double, 11>;
 
 // One row of the time series: the state and everything derived from it.
 struct Sample {
-  double t = 0;                      // s
+  double t = 0;  // s
   Phase phase = Phase::crouch;
-  Vec5 q = Vec5::Zero();             // α1, α2, α3 (rad), x, y (m)
-  Vec5 qd = Vec5::Zero();            // their rates
-  double phi_b = 0, phi_c = 0;       // knee and hip angles, rad
-  double dphi_b = 0, dphi_c = 0;     // rad/s
-  CentreOfMass G{};                  // m, m/s
-  double com_rise = 0;               // y_G − y_G(0), m
-  double foot_rise = 0;              // y, m
-  double Gamma_b = 0, Gamma_c = 0;   // total joint torques, N·m
-  double Gamma_bs = 0, Gamma_cs = 0; // spring torques (22), N·m
+  Vec5 q = Vec5::Zero();                    // α1, α2, α3 (rad), x, y (m)
+  Vec5 qd = Vec5::Zero();                   // their rates
+  double phi_b = 0, phi_c = 0;              // knee and hip angles, rad
+  double dphi_b = 0, dphi_c = 0;            // rad/s
+  CentreOfMass G{};                         // m, m/s
+  double com_rise = 0;                      // y_G − y_G(0), m
+  double foot_rise = 0;                     // y, m
+  double Gamma_b = 0, Gamma_c = 0;          // total joint torques, N·m
+  double Gamma_bs = 0, Gamma_cs = 0;        // spring torques (22), N·m
   double Gamma_b_act = 0, Gamma_c_act = 0;  // actuator torques, N·m
-  double R_x = 0, R_y = 0;           // ground reaction, N
-  double T = 0, V = 0, V_s = 0;      // kinetic, gravitational and spring energy, J
-  double W = 0;                      // energy of the drives (24)+(26), J
-  double P_b = 0, P_c = 0;           // actuator powers Γb_act φ̇b and Γc_act φ̇c, W
-  double H_G = 0;                    // angular momentum about G, kg·m²/s
+  double R_x = 0, R_y = 0;                  // ground reaction, N
+  double T = 0, V = 0, V_s = 0;             // kinetic, gravitational and spring energy, J
+  double W = 0;                             // energy of the drives (24)+(26), J
+  double P_b = 0, P_c = 0;                  // actuator powers Γb_act φ̇b and Γc_act φ̇c, W
+  double H_G = 0;                           // angular momentum about G, kg·m²/s
 };
 
 struct Event {
@@ -98,27 +98,27 @@ struct Summary {
   // Event times, s (NaN when not reached).
   double thrust_start = NAN, takeoff = NAN, apex = NAN, touchdown = NAN, end = NAN;
   // Jump.
-  double max_com_rise = NAN;             // max_t y_G(t) − y_G(0), m (Fig. 5)
-  double min_com_rise = NAN;             // deepest crouch, m
-  double max_foot_rise = NAN;            // m
-  double takeoff_com_velocity = NAN;     // ẏ_G at take-off, m/s
+  double max_com_rise = NAN;                            // max_t y_G(t) − y_G(0), m (Fig. 5)
+  double min_com_rise = NAN;                            // deepest crouch, m
+  double max_foot_rise = NAN;                           // m
+  double takeoff_com_velocity = NAN;                    // ẏ_G at take-off, m/s
   double thrust_duration = NAN, flight_duration = NAN;  // s
   // Ground reaction, N.
   double R_y_initial = NAN;
-  double R_y_peak = NAN;                 // before take-off (the paper's 2445 N)
-  double R_y_min_support = NAN;          // over every support phase
+  double R_y_peak = NAN;         // before take-off (the paper's 2445 N)
+  double R_y_min_support = NAN;  // over every support phase
   double R_y_peak_after_touchdown = NAN;
   double R_y_min_after_touchdown = NAN;
   // Energy, J.
   double W_total = NAN, W_impact = 0;
   std::array<double, 4> W_by_phase{0, 0, 0, 0};  // crouch, thrust, flight, straighten
   // Impact.
-  double I_Ry = NAN, I_Gamma_c = NAN;    // N·s, N·m·s
-  double impact_dy_minus = NAN;          // ẏ just before touchdown, m/s
+  double I_Ry = NAN, I_Gamma_c = NAN;  // N·s, N·m·s
+  double impact_dy_minus = NAN;        // ẏ just before touchdown, m/s
   int touchdowns = 0;
   // Checks of invariants the integration does not impose directly.
-  double max_abs_x_G = 0;                // m
-  double max_flight_H_G = 0;             // kg·m²/s
+  double max_abs_x_G = 0;     // m
+  double max_flight_H_G = 0;  // kg·m²/s
   double power_balance_max_rel_residual = 0;
   // Cost.
   std::int64_t steps = 0, rhs_evals = 0;
@@ -126,7 +126,7 @@ struct Summary {
 
 struct Result {
   Status status = Status::ok;
-  std::string message;                 // human-readable reason, with time and state on failure
+  std::string message;  // human-readable reason, with time and state on failure
   std::vector<std::string> warnings;
   std::vector<Event> events;
   Summary summary;

@@ -36,11 +36,9 @@ class Rosenbrock4Stepper {
   // One accepted step; returns (t_old, t_new).
   template <class System>
   std::pair<double, double> do_step(std::reference_wrapper<System> sys) {
-    const Callbacks cb{&sys.get(),
-                       [](void* s, const double* x, double* f) { static_cast<System*>(s)->rhs(x, f); },
-                       [](void* s, const double* x, double* J) {
-                         static_cast<System*>(s)->jacobian(x, J);
-                       }};
+    const Callbacks cb{
+        &sys.get(), [](void* s, const double* x, double* f) { static_cast<System*>(s)->rhs(x, f); },
+        [](void* s, const double* x, double* J) { static_cast<System*>(s)->jacobian(x, J); }};
     return step(cb);
   }
 
@@ -75,12 +73,13 @@ class Rosenbrock4Stepper {
 // the structure of a mechanical system,
 //   ∂ṗ/∂p = 0, ∂ṗ/∂v = diag(e) with e_i ∈ {0, 1}, and no entry of f depending on w,
 // (checked entry by entry on every Jacobian; a J without it takes the dense path) the system is
-// reduced to NQ unknowns: zp_i for e_i = 1 (then zv_i = c zp_i − rp_i, c = 1/(γh)), zv_i for e_i = 0
-// (then zp_i = rp_i / c); the velocity rows give an NQ×NQ system, and the quadrature rows are
+// reduced to NQ unknowns: zp_i for e_i = 1 (then zv_i = c zp_i − rp_i, c = 1/(γh)), zv_i for e_i =
+// 0 (then zp_i = rp_i / c); the velocity rows give an NQ×NQ system, and the quadrature rows are
 // explicit: zw = (rw + ∂ẇ/∂p zp + ∂ẇ/∂v zv) / c.
 template <int N, int NQ = 0>
 class Rosenbrock4Fixed {
-  static_assert(NQ >= 0 && 2 * NQ <= N, "Rosenbrock4Fixed: N must hold NQ positions and velocities");
+  static_assert(NQ >= 0 && 2 * NQ <= N,
+                "Rosenbrock4Fixed: N must hold NQ positions and velocities");
 
  public:
   using Vector = std::array<double, N>;
@@ -152,8 +151,8 @@ class Rosenbrock4Fixed {
   // (cI − J), factored: dense, or reduced to the NQ unknowns. Reduced: with E = diag(e),
   // A = ∂v̇/∂p, B = ∂v̇/∂v, the velocity rows read M u = r_v + G r_p with
   //   M = c·diag(c e + 1 − e) − A E − B (c E + 1 − E),   G = A (1 − E)/c − B E + c E,
-  // so u = M⁻¹ r_v + (M⁻¹ G) r_p, both matrices formed once per try (M⁻¹ explicitly: NQ is small and
-  // M is dominated by its diagonal c² or c terms).
+  // so u = M⁻¹ r_v + (M⁻¹ G) r_p, both matrices formed once per try (M⁻¹ explicitly: NQ is small
+  // and M is dominated by its diagonal c² or c terms).
   struct Linear {
     const RowMat* J = nullptr;
     double c = 0;
@@ -228,8 +227,7 @@ class Rosenbrock4Fixed {
       const VR u = K1 * r.template segment<NR>(NQ) + K2 * rp;
       V z;
       z.template head<NR>() = ev.cwiseProduct(u) + (VR::Ones() - ev).cwiseProduct(rp) / c;
-      z.template segment<NR>(NQ) =
-          ev.cwiseProduct(c * u - rp) + (VR::Ones() - ev).cwiseProduct(u);
+      z.template segment<NR>(NQ) = ev.cwiseProduct(c * u - rp) + (VR::Ones() - ev).cwiseProduct(u);
       for (int i = 2 * NQ; i < N; ++i)
         z[i] = (r[i] + Jm.row(i).template head<2 * NR>().dot(z.template head<2 * NR>())) / c;
       return z;

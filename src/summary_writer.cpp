@@ -1,7 +1,8 @@
 #include "summary_writer.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+
+#include <cmath>
 
 #include "config.hpp"
 
@@ -23,8 +24,8 @@ json config_json(const Params& p) {
     std::size_t start = 0;
     for (;;) {
       const auto dot = k.path.find('.', start);
-      const std::string part = k.path.substr(start, dot == std::string::npos ? std::string::npos
-                                                                             : dot - start);
+      const std::string part =
+          k.path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
       if (dot == std::string::npos) {
         if (k.kind == KeyKind::choice) {
           (*node)[part] = get_value(p, k.path);
@@ -48,8 +49,10 @@ json summary_json(const Result& r, const Params& p) {
   j["status"] = std::string(status_name(r.status));
   j["message"] = r.message;
   j["warnings"] = r.warnings;
-  j["events"] = {{"thrust_start_s", num(s.thrust_start)}, {"takeoff_s", num(s.takeoff)},
-                 {"apex_s", num(s.apex)},                 {"touchdown_s", num(s.touchdown)},
+  j["events"] = {{"thrust_start_s", num(s.thrust_start)},
+                 {"takeoff_s", num(s.takeoff)},
+                 {"apex_s", num(s.apex)},
+                 {"touchdown_s", num(s.touchdown)},
                  {"end_s", num(s.end)}};
   j["jump"] = {{"max_com_rise_m", num(s.max_com_rise)},
                {"min_com_rise_m", num(s.min_com_rise)},
@@ -87,7 +90,9 @@ std::string summary_json_text(const Result& r, const Params& p) {
 
 std::string human_summary(const Result& r) {
   const Summary& s = r.summary;
-  auto t = [](double v) { return std::isfinite(v) ? fmt::format("{:.4f} s", v) : std::string("—"); };
+  auto t = [](double v) {
+    return std::isfinite(v) ? fmt::format("{:.4f} s", v) : std::string("—");
+  };
   std::string out;
   out += fmt::format("status            {}\n", status_name(r.status));
   if (!r.message.empty()) out += fmt::format("reason            {}\n", r.message);

@@ -94,15 +94,15 @@ GridAxis parse_grid_axis(std::string_view spec_view) {
     const auto parts = split(rhs, ':');
     if (parts.size() != 3)
       throw GridError(spec, axis.key,
-                      "a range needs exactly start:stop:step (got " +
-                          std::to_string(parts.size()) + " fields)");
+                      "a range needs exactly start:stop:step (got " + std::to_string(parts.size()) +
+                          " fields)");
     double v[3];
     const char* names[3] = {"start", "stop", "step"};
     for (int i = 0; i < 3; ++i)
       if (!parse_decimal(parts[i], v[i]))
-        throw GridError(spec, axis.key,
-                        std::string(names[i]) + " '" + trim(parts[i]) +
-                            "' is not a finite decimal number");
+        throw GridError(
+            spec, axis.key,
+            std::string(names[i]) + " '" + trim(parts[i]) + "' is not a finite decimal number");
     try {
       axis.values = range_values(v[0], v[1], v[2]);
     } catch (const std::invalid_argument& e) {
@@ -200,8 +200,8 @@ void run_ordered(std::size_t count, const PoolOptions& options,
 
   std::atomic<std::size_t> next_job{0};
   std::mutex mu;
-  std::condition_variable ready;    // an outcome arrived, or a worker failed
-  std::condition_variable advanced; // the consumer moved on, or stop
+  std::condition_variable ready;               // an outcome arrived, or a worker failed
+  std::condition_variable advanced;            // the consumer moved on, or stop
   std::map<std::size_t, PointOutcome> buffer;  // finished jobs not yet consumed (≤ window)
   std::size_t consumed = 0;
   bool stop = false;
@@ -270,9 +270,9 @@ void run_ordered(std::size_t count, const PoolOptions& options,
         ++consumed;
       }
       advanced.notify_all();
-      if (progress && (consumed == count ||
-                       Clock::now() - last_progress >=
-                           std::chrono::duration<double>(options.progress_interval_s))) {
+      if (progress &&
+          (consumed == count || Clock::now() - last_progress >=
+                                    std::chrono::duration<double>(options.progress_interval_s))) {
         progress({consumed, count, elapsed()});
         last_progress = Clock::now();
       }

@@ -48,7 +48,7 @@ GridAxis parse_grid_axis(std::string_view spec);
 struct Grid {
   std::vector<GridAxis> axes;
 
-  std::size_t size() const;                     // product of the axis lengths (1 when no axes)
+  std::size_t size() const;  // product of the axis lengths (1 when no axes)
   std::vector<std::size_t> coordinates(std::size_t index) const;  // per-axis value indices
   std::vector<double> point(std::size_t index) const;             // per-axis values
 };
@@ -73,9 +73,10 @@ struct SweepProgress {
 };
 
 struct PoolOptions {
-  unsigned threads = 0;     // 0: std::thread::hardware_concurrency()
-  std::size_t window = 0;   // reorder buffer: at most this many outcomes held; 0: 4·threads + 4
-  double progress_interval_s = 0.2;  // least time between two progress calls (the last is always made)
+  unsigned threads = 0;    // 0: std::thread::hardware_concurrency()
+  std::size_t window = 0;  // reorder buffer: at most this many outcomes held; 0: 4·threads + 4
+  double progress_interval_s =
+      0.2;  // least time between two progress calls (the last is always made)
 };
 
 // Evaluates jobs 0..count−1 on a pool of std::threads. Workers take job numbers from an atomic

@@ -22,15 +22,15 @@ std::string slurp(const fs::path& p) {
 }
 
 fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("jumpsim_test_" + name + "_" +
-                                                  std::to_string(::getpid()));
+  const fs::path d =
+      fs::temp_directory_path() / ("jumpsim_test_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
   return d;
 }
 
 int run_cli(const std::string& args, const fs::path& log) {
-  const std::string cmd = std::string("cd '") + JUMPSIM_SOURCE_DIR + "' && '" + JUMPSIM_BIN +
-                          "' " + args + " >'" + log.string() + "' 2>&1";
+  const std::string cmd = std::string("cd '") + JUMPSIM_SOURCE_DIR + "' && '" + JUMPSIM_BIN + "' " +
+                          args + " >'" + log.string() + "' 2>&1";
   const int rc = std::system(cmd.c_str());
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
@@ -41,9 +41,9 @@ TEST(CliRun, WritesTheThreeOutputs) {
       << slurp(d.string() + ".log");
   const std::string ts = slurp(d / "timeseries.csv");
   EXPECT_EQ(ts.rfind("t_s,phase,alpha1_rad,alpha2_rad,alpha3_rad,x_m,y_m,", 0), 0u);
-  for (const char* col : {"phi_b_rad", "x_G_m", "y_G_m", "dy_G_mps", "com_rise_m", "foot_rise_m",
-                          "Gamma_b_Nm", "Gamma_c_Nm", "Gamma_bs_Nm", "Gamma_cs_Nm", "R_x_N",
-                          "R_y_N", "T_J", "V_J", "W_J"})
+  for (const char* col :
+       {"phi_b_rad", "x_G_m", "y_G_m", "dy_G_mps", "com_rise_m", "foot_rise_m", "Gamma_b_Nm",
+        "Gamma_c_Nm", "Gamma_bs_Nm", "Gamma_cs_Nm", "R_x_N", "R_y_N", "T_J", "V_J", "W_J"})
     EXPECT_NE(ts.substr(0, ts.find('\n')).find(col), std::string::npos) << col;
   EXPECT_NE(slurp(d / "events.csv").find("touchdown,"), std::string::npos);
   const auto j = nlohmann::json::parse(slurp(d / "summary.json"));
@@ -96,7 +96,9 @@ TEST(CliRun, DefaultOutputDirectoryIsOutConfigStem) {
   // Runs from the source tree: out/springs/ must appear there.
   const fs::path d = fs::path(JUMPSIM_SOURCE_DIR) / "out" / "springs";
   fs::remove_all(d);
-  ASSERT_EQ(run_cli("run configs/springs.yaml -q --no-timeseries", temp_dir("stem").string() + ".log"), 0);
+  ASSERT_EQ(
+      run_cli("run configs/springs.yaml -q --no-timeseries", temp_dir("stem").string() + ".log"),
+      0);
   EXPECT_TRUE(fs::exists(d / "summary.json"));
   const auto j = nlohmann::json::parse(slurp(d / "summary.json"));
   EXPECT_EQ(j["config"]["springs"]["k_hip"], 61.0);

@@ -86,17 +86,19 @@ TEST(CliSweep, MergedShardsEqualTheFullSweepAndResumeSkipsDoneShards) {
   // merge --out DIR FILES... gives the same bytes.
   const fs::path other = fresh_dir("merge_out");
   std::string files;
-  for (int k = 3; k >= 0; --k) files += " " + (sh / ("results.shard-" + std::to_string(k) + "-of-4.csv")).string();
+  for (int k = 3; k >= 0; --k)
+    files += " " + (sh / ("results.shard-" + std::to_string(k) + "-of-4.csv")).string();
   ASSERT_EQ(jumpsim("merge --quiet --out " + other.string() + files).rc, 0);
   EXPECT_EQ(slurp(other / "results.csv"), slurp(full / "results.csv"));
 
   // --resume: a complete shard is skipped; a different sweep in its place is refused.
   const CmdResult again = jumpsim("sweep " + config() + " " + kGrid.substr(0, kGrid.size() - 8) +
-                            " --shard 1/4 --resume --out " + sh.string());
+                                  " --shard 1/4 --resume --out " + sh.string());
   EXPECT_EQ(again.rc, 0);
   EXPECT_NE(again.out.find("skipped"), std::string::npos) << again.out;
-  const CmdResult changed = jumpsim("sweep " + config() + " " + kGrid +
-                              " --set springs.k_knee=10 --shard 1/4 --resume --out " + sh.string());
+  const CmdResult changed =
+      jumpsim("sweep " + config() + " " + kGrid +
+              " --set springs.k_knee=10 --shard 1/4 --resume --out " + sh.string());
   EXPECT_EQ(changed.rc, 2) << changed.out;
   EXPECT_NE(changed.out.find("not this sweep"), std::string::npos) << changed.out;
 }
@@ -116,9 +118,9 @@ TEST(CliSweep, MergeReportsAMissingShard) {
 
 TEST(CliSweep, AFailingPointIsARowWithItsStatus) {
   const fs::path d = fresh_dir("fail");
-  const CmdResult r = jumpsim("sweep " + config() +
-                        " --grid control.thrust_torque=50,300 --set simulation.t_end=1.2 -q -o " +
-                        d.string());
+  const CmdResult r = jumpsim(
+      "sweep " + config() +
+      " --grid control.thrust_torque=50,300 --set simulation.t_end=1.2 -q -o " + d.string());
   ASSERT_EQ(r.rc, 0) << r.out;
   const std::string csv = slurp(d / "results.csv");
   // Too weak a thrust: the biped never leaves the ground (it ends as fall or no_takeoff).
@@ -129,7 +131,8 @@ TEST(CliSweep, AFailingPointIsARowWithItsStatus) {
   EXPECT_NE(csv.find("\n300,ok,"), std::string::npos) << csv;
   // t_end before touchdown: still a row.
   const fs::path e = fresh_dir("short");
-  ASSERT_EQ(jumpsim("sweep " + config() + " --grid simulation.t_end=0.3,0.9 -q -o " + e.string()).rc, 0);
+  ASSERT_EQ(
+      jumpsim("sweep " + config() + " --grid simulation.t_end=0.3,0.9 -q -o " + e.string()).rc, 0);
   const std::string c2 = slurp(e / "results.csv");
   EXPECT_EQ(std::count(c2.begin(), c2.end(), '\n'), 3);
   EXPECT_NE(c2.find("\n0.9,no_touchdown,"), std::string::npos) << c2;
@@ -155,7 +158,8 @@ TEST(CliSweep, BadGridSpecsAreUsageErrors) {
     EXPECT_EQ(r.rc, 2) << c.grid << ": " << r.out;
     EXPECT_NE(r.out.find(c.says), std::string::npos) << c.grid << ": " << r.out;
   }
-  CmdResult r = jumpsim("sweep " + config() + " --grid springs.k_hip=0,1 --shard 3/3 -o " + d.string());
+  CmdResult r =
+      jumpsim("sweep " + config() + " --grid springs.k_hip=0,1 --shard 3/3 -o " + d.string());
   EXPECT_EQ(r.rc, 2);
   EXPECT_NE(r.out.find("0 <= K < N"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(d / "results.csv"));
@@ -174,11 +178,13 @@ TEST(CliSweep, BadTargetsAreUsageErrors) {
   EXPECT_NE(r.out.find("METRIC=VALUE"), std::string::npos) << r.out;
   r = jumpsim("solve " + config() + " --target max_com_rise_m=0.1 --vary landing.contact");
   EXPECT_EQ(r.rc, 2);
-  r = jumpsim("solve " + config() + " --target max_com_rise_m=0.1 --vary control.thrust_torque "
+  r = jumpsim("solve " + config() +
+              " --target max_com_rise_m=0.1 --vary control.thrust_torque "
               "--bracket 400:300");
   EXPECT_EQ(r.rc, 2);
   EXPECT_NE(r.out.find("lo < hi"), std::string::npos) << r.out;
-  r = jumpsim("optimize " + config() + " --minimize energy_total_J --vary springs.k_hip=0:100 "
+  r = jumpsim("optimize " + config() +
+              " --minimize energy_total_J --vary springs.k_hip=0:100 "
               "--subject-to max_com_rise_m=0.09");
   EXPECT_EQ(r.rc, 2);
   EXPECT_NE(r.out.find("both or neither"), std::string::npos) << r.out;
@@ -186,9 +192,10 @@ TEST(CliSweep, BadTargetsAreUsageErrors) {
 
 TEST(CliSweep, SolveReachesItsTargetAndWritesSolveJson) {
   const fs::path d = fresh_dir("solve");
-  const CmdResult r = jumpsim("solve " + config() + " --target max_com_rise_m=0.1 --vary "
-                        "control.thrust_torque --tol 1e-6 --set simulation.t_end=1.2 --out " +
-                        d.string());
+  const CmdResult r = jumpsim("solve " + config() +
+                              " --target max_com_rise_m=0.1 --vary "
+                              "control.thrust_torque --tol 1e-6 --set simulation.t_end=1.2 --out " +
+                              d.string());
   ASSERT_EQ(r.rc, 0) << r.out;
   EXPECT_NE(r.out.find("control.thrust_torque = "), std::string::npos) << r.out;
   const auto j = nlohmann::json::parse(slurp(d / "solve.json"));
@@ -196,16 +203,20 @@ TEST(CliSweep, SolveReachesItsTargetAndWritesSolveJson) {
   EXPECT_NEAR(j["metric_value"].get<double>(), 0.1, 1e-6);
   EXPECT_NEAR(j["metrics_at_solution"]["max_com_rise_m"].get<double>(), 0.1, 1e-6);
   // An unreachable target: exit 3 with the reason.
-  const CmdResult no = jumpsim("solve " + config() + " --target max_com_rise_m=0.1 --vary "
-                         "control.thrust_torque --bracket 200:250 --set simulation.t_end=1.2");
+  const CmdResult no =
+      jumpsim("solve " + config() +
+              " --target max_com_rise_m=0.1 --vary "
+              "control.thrust_torque --bracket 200:250 --set simulation.t_end=1.2");
   EXPECT_EQ(no.rc, 3) << no.out;
   EXPECT_NE(no.out.find("no sign change"), std::string::npos) << no.out;
 }
 
 TEST(CliSweep, OptimizeFindsTheHipSpringMinimum) {
   const fs::path d = fresh_dir("optimize");
-  const CmdResult r = jumpsim("optimize " + config() + " --minimize energy_total_J --vary "
-                        "springs.k_hip=0:150 --tol 1e-3 --out " + d.string());
+  const CmdResult r = jumpsim("optimize " + config() +
+                              " --minimize energy_total_J --vary "
+                              "springs.k_hip=0:150 --tol 1e-3 --out " +
+                              d.string());
   ASSERT_EQ(r.rc, 0) << r.out;
   const auto j = nlohmann::json::parse(slurp(d / "optimize.json"));
   const double k = j["variables"][0]["value"].get<double>();

@@ -1,9 +1,9 @@
 // Knee control (19)–(20) and springs (22).
-#include "controller.hpp"
-
 #include <gtest/gtest.h>
 
 #include <numbers>
+
+#include "controller.hpp"
 
 namespace jumpsim {
 namespace {

@@ -1,11 +1,10 @@
 // Root finding to a target (TOMS 748 after bracketing) and box minimisation (Brent; coordinate
 // Brent for several variables), on functions with known answers and on real runs.
-#include "design_search.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "design_search.hpp"
 #include "metrics.hpp"
 #include "simulation.hpp"
 
@@ -31,7 +30,8 @@ TEST(DesignSearch, BracketsByExpandingFromTheStart) {
   o.start = 10;
   o.tol = 1e-10;
   // Root at −3, below the start: the expansion must go down.
-  const RootResult r = solve_for_target([](double x) { return std::exp(0.1 * x) - std::exp(-0.3); }, o);
+  const RootResult r =
+      solve_for_target([](double x) { return std::exp(0.1 * x) - std::exp(-0.3); }, o);
   ASSERT_TRUE(r.converged) << r.message;
   EXPECT_NEAR(r.x, -3, 1e-8);
   EXPECT_LE(r.lo, -3);
@@ -58,9 +58,8 @@ TEST(DesignSearch, ReportsNoSignChangeAndUndefinedRegions) {
 TEST(DesignSearch, MinimisesAKnownFunction) {
   MinimizeOptions o;
   o.x_rel_tol = 1e-8;
-  const MinimizeResult r =
-      minimize_box([](const std::vector<double>& x) { return (x[0] - 2) * (x[0] - 2) + 1; },
-                   {{-5, 10}}, {}, o);
+  const MinimizeResult r = minimize_box(
+      [](const std::vector<double>& x) { return (x[0] - 2) * (x[0] - 2) + 1; }, {{-5, 10}}, {}, o);
   ASSERT_TRUE(r.converged) << r.message;
   EXPECT_NEAR(r.x[0], 2, 1e-6);
   EXPECT_NEAR(r.value, 1, 1e-12);
@@ -84,7 +83,8 @@ TEST(DesignSearch, NloptFindsACoupledMinimumInABox) {
   o.x_rel_tol = 1e-8;
   const MinimizeResult r = minimize_box(
       [](const std::vector<double>& x) {
-        return (x[0] - 1) * (x[0] - 1) + 2 * (x[1] + 0.5) * (x[1] + 0.5) + 0.5 * (x[0] - 1) * (x[1] + 0.5);
+        return (x[0] - 1) * (x[0] - 1) + 2 * (x[1] + 0.5) * (x[1] + 0.5) +
+               0.5 * (x[0] - 1) * (x[1] + 0.5);
       },
       {{-3, 3}, {-3, 3}}, {0, 0}, o);
   ASSERT_TRUE(r.converged) << r.message;

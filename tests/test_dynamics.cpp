@@ -1,11 +1,10 @@
 // Constrained dynamics of support (3) and flight (1): the fast path against the 5×5 system, and the
 // constraints it must satisfy.
-#include "dynamics.hpp"
-
 #include <gtest/gtest.h>
 
 #include <random>
 
+#include "dynamics.hpp"
 #include "test_helpers.hpp"
 
 namespace jumpsim {
@@ -30,7 +29,8 @@ std::pair<Vec5, Vec5> constrained_state(std::mt19937& rng, Contact c) {
   q[2] = -std::asin(std::clamp(s, -0.9, 0.9));
   q[0] = -std::asin(std::clamp((m.K2 * std::sin(q[1]) + m.K3 * std::sin(q[2])) / m.K1, -1.0, 1.0));
   // ẋ_G = 0 with ẋ = 0: solve for α̇3.
-  qd[2] = -(m.K1 * std::cos(q[0]) * qd[0] + m.K2 * std::cos(q[1]) * qd[1]) / (m.K3 * std::cos(q[2]));
+  qd[2] =
+      -(m.K1 * std::cos(q[0]) * qd[0] + m.K2 * std::cos(q[1]) * qd[1]) / (m.K3 * std::cos(q[2]));
   return {q, qd};
 }
 

@@ -1,7 +1,7 @@
 // Energy of the drives (24) and the impulsive hip term (26).
-#include "energy.hpp"
-
 #include <gtest/gtest.h>
+
+#include "energy.hpp"
 
 namespace jumpsim {
 namespace {

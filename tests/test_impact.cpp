@@ -1,8 +1,7 @@
 // Touchdown impact map (16)–(17): both halves, and conservation laws it never used.
-#include "impact.hpp"
-
 #include <gtest/gtest.h>
 
+#include "impact.hpp"
 #include "test_helpers.hpp"
 
 namespace jumpsim {
@@ -20,7 +19,8 @@ std::pair<Vec5, Vec5> pre_impact() {
   q << -0.168, 0.327, 0.0, 0.0, 0.0;
   q[2] = -std::asin((m.K1 * std::sin(q[0]) + m.K2 * std::sin(q[1])) / m.K3);
   qd << -1.1, 2.3, 0.0, 0.0, -1.4;
-  qd[2] = -(m.K1 * std::cos(q[0]) * qd[0] + m.K2 * std::cos(q[1]) * qd[1]) / (m.K3 * std::cos(q[2]));
+  qd[2] =
+      -(m.K1 * std::cos(q[0]) * qd[0] + m.K2 * std::cos(q[1]) * qd[1]) / (m.K3 * std::cos(q[2]));
   return {q, qd};
 }
 
@@ -35,10 +35,10 @@ TEST(Impact, PostImpactConditions) {
   const Model& m = paper_model();
   const auto [q, qdm] = pre_impact();
   const ImpactResult r = touchdown_impact(m, q, qdm);
-  EXPECT_EQ(r.qd_plus[3], 0.0);  // ẋ⁺ = 0
-  EXPECT_EQ(r.qd_plus[4], 0.0);  // ẏ⁺ = 0
+  EXPECT_EQ(r.qd_plus[3], 0.0);                                 // ẋ⁺ = 0
+  EXPECT_EQ(r.qd_plus[4], 0.0);                                 // ẏ⁺ = 0
   EXPECT_NEAR(centre_of_mass(m, q, r.qd_plus).dx, 0.0, 1e-12);  // ẋ_G⁺ = 0 (17)
-  EXPECT_GT(r.I_Ry, 0.0);  // the ground pushes
+  EXPECT_GT(r.I_Ry, 0.0);                                       // the ground pushes
 }
 
 TEST(Impact, ResidualOfEquation16IsRoundOff) {
@@ -55,7 +55,8 @@ TEST(Impact, LinearMomentumChangeEqualsGroundImpulse) {
   const Model& m = paper_model();
   const auto [q, qdm] = pre_impact();
   const ImpactResult r = touchdown_impact(m, q, qdm);
-  const double dyG_minus = centre_of_mass(m, q, qdm).dy, dyG_plus = centre_of_mass(m, q, r.qd_plus).dy;
+  const double dyG_minus = centre_of_mass(m, q, qdm).dy,
+               dyG_plus = centre_of_mass(m, q, r.qd_plus).dy;
   EXPECT_NEAR(m.M * (dyG_plus - dyG_minus), r.I_Ry, 1e-10 * r.I_Ry);
 }
 
@@ -63,7 +64,8 @@ TEST(Impact, AngularMomentumAboutContactPointIsConserved) {
   const Model& m = paper_model();
   const auto [q, qdm] = pre_impact();
   const ImpactResult r = touchdown_impact(m, q, qdm);
-  EXPECT_NEAR(angular_momentum_about_a(m, q, r.qd_plus), angular_momentum_about_a(m, q, qdm), 1e-10);
+  EXPECT_NEAR(angular_momentum_about_a(m, q, r.qd_plus), angular_momentum_about_a(m, q, qdm),
+              1e-10);
 }
 
 // Work of the impulses: ΔT = ½ (q̇⁺ + q̇⁻)ᵀ (B_c I_Γc + e5 I_Ry). The impulsive hip torque can

@@ -1,11 +1,10 @@
 // Model: D, C, E and the kinematics, each checked a second way.
-#include "model.hpp"
-
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
 #include <random>
 
+#include "model.hpp"
 #include "test_helpers.hpp"
 
 namespace jumpsim {
@@ -78,8 +77,8 @@ TEST(Model, CoriolisMatrixSatisfiesLagrangeIdentity) {
     for (int k = 0; k < 5; ++k) {
       Vec5 e = Vec5::Zero();
       e[k] = h;
-      grad[k] = (qd.dot(inertia_matrix(m, q + e) * qd) - qd.dot(inertia_matrix(m, q - e) * qd)) /
-                (2 * h);
+      grad[k] =
+          (qd.dot(inertia_matrix(m, q + e) * qd) - qd.dot(inertia_matrix(m, q - e) * qd)) / (2 * h);
     }
     const Vec5 rhs = Ddot * qd - 0.5 * grad;
     EXPECT_TRUE(expect_near(lhs, rhs, 1e-6 * std::max(1.0, rhs.norm())));

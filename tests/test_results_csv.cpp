@@ -1,6 +1,4 @@
 // results.csv formatting, CSV parsing, shard names and the shard merge.
-#include "results_csv.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +7,7 @@
 #include <sstream>
 
 #include "metrics.hpp"
+#include "results_csv.hpp"
 
 namespace jumpsim {
 namespace {
@@ -76,8 +75,9 @@ TEST(ResultsCsv, HeaderAndRowHaveTheSameColumns) {
   EXPECT_EQ(h.substr(h.size() - 9), ",message\n");
   PointOutcome o = failed_outcome("no_takeoff", "weak, \"very\"");
   const std::string row = results_row({50}, o, 7);
-  const auto hf = parse_csv_record(results_header({"control.thrust_torque"}, true).substr(
-      0, results_header({"control.thrust_torque"}, true).size() - 1));
+  const auto hf =
+      parse_csv_record(results_header({"control.thrust_torque"}, true)
+                           .substr(0, results_header({"control.thrust_torque"}, true).size() - 1));
   const auto rf = parse_csv_record(row.substr(0, row.size() - 1));
   ASSERT_EQ(hf.size(), rf.size());
   EXPECT_EQ(rf[0], "7");
@@ -89,7 +89,8 @@ TEST(ResultsCsv, HeaderAndRowHaveTheSameColumns) {
 
 TEST(ResultsCsv, ShardFileNames) {
   EXPECT_EQ(shard_file_name(2, 8), "results.shard-2-of-8.csv");
-  EXPECT_EQ(parse_shard_file_name("results.shard-2-of-8.csv"), std::make_pair(std::size_t{2}, std::size_t{8}));
+  EXPECT_EQ(parse_shard_file_name("results.shard-2-of-8.csv"),
+            std::make_pair(std::size_t{2}, std::size_t{8}));
   EXPECT_FALSE(parse_shard_file_name("results.shard-8-of-8.csv"));
   EXPECT_FALSE(parse_shard_file_name("results.shard-x-of-8.csv"));
   EXPECT_FALSE(parse_shard_file_name("results.csv"));

@@ -1,13 +1,12 @@
 // The whole jump: the paper's numbers (as model.md restates what this model gives) and the
 // invariants of Section 2, checked on the time series.
-#include "simulation.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <map>
 
 #include "csv_writer.hpp"
+#include "simulation.hpp"
 
 namespace jumpsim {
 namespace {
@@ -28,8 +27,9 @@ const JumpRun& paper_run() {
   return r;
 }
 
-// The invariants are checked on a tightly integrated run: at the default tolerance they hold only to
-// the integration error (e.g. x_G ~ 3e-8 m at rtol 1e-7), which would hide nothing but proves less.
+// The invariants are checked on a tightly integrated run: at the default tolerance they hold only
+// to the integration error (e.g. x_G ~ 3e-8 m at rtol 1e-7), which would hide nothing but proves
+// less.
 const JumpRun& tight_run() {
   static const JumpRun r = [] {
     Params p;
@@ -117,9 +117,8 @@ TEST(Simulation, EventSequence) {
   std::vector<std::string> names;
   for (const Event& e : paper_run().result.events)
     if (e.name != "foot_apex") names.push_back(e.name);
-  const std::vector<std::string> expected = {"start",   "crouch_floor_off", "thrust_start",
-                                             "takeoff", "apex",             "touchdown",
-                                             "end"};
+  const std::vector<std::string> expected = {"start", "crouch_floor_off", "thrust_start", "takeoff",
+                                             "apex",  "touchdown",        "end"};
   EXPECT_EQ(names, expected);
 }
 
@@ -159,9 +158,9 @@ TEST(Simulation, BallisticCentreOfMassInFlight) {
 TEST(Simulation, PostImpactConditions) {
   for (const Event& e : tight_run().result.events) {
     if (e.name != "touchdown") continue;
-    EXPECT_EQ(e.after.qd[4], 0.0);               // ẏ⁺ = 0
-    EXPECT_NEAR(e.after.G.dx, 0.0, 1e-9);        // ẋ_G⁺ = 0
-    EXPECT_LT(e.before.qd[4], 0.0);              // it was falling
+    EXPECT_EQ(e.after.qd[4], 0.0);         // ẏ⁺ = 0
+    EXPECT_NEAR(e.after.G.dx, 0.0, 1e-9);  // ẋ_G⁺ = 0
+    EXPECT_LT(e.before.qd[4], 0.0);        // it was falling
     EXPECT_GT(tight_run().result.summary.I_Ry, 0.0);
     for (int k = 0; k < 3; ++k) EXPECT_EQ(e.before.q[k], e.after.q[k]);  // α does not jump
     // Located on the ground: within the event bracket (1e-12 s) times the falling speed.

@@ -1,6 +1,4 @@
 // Grid expansion and the ordered thread pool of sweep.hpp.
-#include "sweep.hpp"
-
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -9,6 +7,7 @@
 #include <thread>
 
 #include "metrics.hpp"
+#include "sweep.hpp"
 
 namespace jumpsim {
 namespace {

@@ -71,8 +71,8 @@ TEST(WorkPrecision, EventTimesConvergeAsRtolTightens) {
     ASSERT_EQ(tight.status, Status::ok);
     auto err = [&](const Result& r) {
       double e = 0;
-      for (double Summary::*f : {&Summary::thrust_start, &Summary::takeoff, &Summary::apex,
-                                 &Summary::touchdown})
+      for (double Summary::*f :
+           {&Summary::thrust_start, &Summary::takeoff, &Summary::apex, &Summary::touchdown})
         e = std::max(e, std::abs(r.summary.*f - ref.summary.*f));
       return e;
     };
