@@ -219,11 +219,13 @@ TEST_P(CliSignal, LeavesNoTemporaryFileAndTheOldOutputsIntact) {
   const fs::path out = root_ / "out";
   const Snapshot before = previous_run(out);
 
-  // t_end = 1e4 s keeps it busy for seconds; a low sample rate keeps the temporary file small.
+  // t_end = 1e4 s with steps of at most 10 µs keeps it busy for seconds (it cannot end before the
+  // step limit, 2e6 steps); a low sample rate keeps the temporary file small.
   const std::string out_s = out.string();
   std::vector<std::string> args = {JUMPSIM_BIN, "run", std::string(JUMPSIM_SOURCE_DIR) + "/configs/paper.yaml",
                                    "-q", "--out", out_s, "--set", "simulation.t_end=10000",
-                                   "--set", "simulation.sample_rate=10"};
+                                   "--set", "simulation.sample_rate=10", "--set",
+                                   "simulation.max_step=1e-5"};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
