@@ -1,19 +1,20 @@
 #include "atomic_file.hpp"
 
 #include <fcntl.h>
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
 #include <cstring>
-#include <fmt/format.h>
 
 namespace jumpsim {
 
 namespace {
 
 // Temporary paths that a signal handler may have to remove. Fixed storage: the handler must not
-// allocate. This registry is the one piece of process-wide state, and only the CLI boundary uses it.
+// allocate. This registry is the one piece of process-wide state, and only the CLI boundary uses
+// it.
 constexpr int kSlots = 64;
 constexpr std::size_t kPathMax = 4096;
 char g_paths[kSlots][kPathMax];
@@ -76,22 +77,37 @@ void AtomicFile::write(std::string_view bytes) {
     throw IoError(fmt::format("cannot write {}: {}", temp_.string(), errno_text()));
 }
 
-void AtomicFile::commit() {
+void AtomicFile::flush() {
+  if (flushed_) return;
   if (!f_) throw IoError(fmt::format("cannot commit {}: already committed", target_.string()));
   if (std::fflush(f_) != 0 || ::fsync(::fileno(f_)) != 0)
     throw IoError(fmt::format("cannot write {}: {}", temp_.string(), errno_text()));
   const int rc = std::fclose(f_);
   f_ = nullptr;
   if (rc != 0) throw IoError(fmt::format("cannot write {}: {}", temp_.string(), errno_text()));
+  flushed_ = true;
+}
+
+void AtomicFile::commit() {
+  if (committed_)
+    throw IoError(fmt::format("cannot commit {}: already committed", target_.string()));
+  flush();
   if (std::rename(temp_.c_str(), target_.c_str()) != 0)
     throw IoError(fmt::format("cannot replace {}: {}", target_.string(), errno_text()));
   committed_ = true;
 }
 
+void commit_all(std::initializer_list<AtomicFile*> files) {
+  // Everything that can fail for lack of space fails here, before any target is replaced.
+  for (AtomicFile* f : files) f->flush();
+  for (AtomicFile* f : files) f->commit();
+}
+
 void ensure_output_dir(const std::filesystem::path& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  if (ec) throw IoError(fmt::format("cannot create output directory {}: {}", dir.string(), ec.message()));
+  if (ec)
+    throw IoError(fmt::format("cannot create output directory {}: {}", dir.string(), ec.message()));
   if (!std::filesystem::is_directory(dir))
     throw IoError(fmt::format("output path {} is not a directory", dir.string()));
   if (::access(dir.c_str(), W_OK) != 0)

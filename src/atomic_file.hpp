@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -23,7 +24,8 @@ class AtomicFile {
   ~AtomicFile();  // removes the temporary file unless committed
 
   void write(std::string_view bytes);  // throws IoError (e.g. disk full)
-  void commit();                       // flush, fsync, rename; throws IoError
+  void flush();   // write out, fsync and close the temporary file; throws IoError (e.g. disk full)
+  void commit();  // flush if not yet done, then rename over the target; throws IoError
 
   const std::filesystem::path& target() const { return target_; }
 
@@ -31,8 +33,13 @@ class AtomicFile {
   std::filesystem::path target_, temp_;
   std::FILE* f_ = nullptr;
   int slot_ = -1;
+  bool flushed_ = false;
   bool committed_ = false;
 };
+
+// Commits a set of files that belong together: all are flushed before any is renamed, so that a
+// full disk leaves the old set, not a mix of old and new files.
+void commit_all(std::initializer_list<AtomicFile*> files);
 
 // Removes every uncommitted temporary file; async-signal-safe (for SIGINT/SIGTERM handlers).
 void remove_pending_temp_files() noexcept;

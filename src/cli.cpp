@@ -80,10 +80,10 @@ int do_run(const RunOptions& o) {
   sj.write(summary_json_text(r, p));
   if (ts) {
     ts->write(std::string_view(buf.data(), buf.size()));
-    ts->commit();
+    commit_all({&*ts, &ev, &sj});  // summary.json last: it always describes the files beside it
+  } else {
+    commit_all({&ev, &sj});
   }
-  ev.commit();
-  sj.commit();  // last: a summary.json always describes the files beside it
 
   if (!o.quiet) {
     std::cout << human_summary(r);

@@ -1,14 +1,16 @@
 // AtomicFile: a target appears whole or not at all, and no temporary file outlives its object.
-#include "atomic_file.hpp"
-
+#include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <filesystem>
 #include <fstream>
-#include <fmt/format.h>
 #include <sstream>
 #include <string>
+
+#include "atomic_file.hpp"
 
 namespace jumpsim {
 namespace {
@@ -87,7 +89,10 @@ TEST_F(AtomicFileTest, DestructionWithoutCommitKeepsTheOldFileAndRemovesTheTempo
 }
 
 TEST_F(AtomicFileTest, DestructionWithoutCommitCreatesNothingNew) {
-  { AtomicFile f(dir_ / "new.csv"); f.write("data"); }
+  {
+    AtomicFile f(dir_ / "new.csv");
+    f.write("data");
+  }
   EXPECT_TRUE(names().empty());
 }
 
@@ -163,6 +168,42 @@ TEST_F(AtomicFileTest, CommitTwiceOrWriteAfterCommitIsAnIoError) {
   EXPECT_THROW(f.commit(), IoError);
   EXPECT_THROW(f.write("2"), IoError);
   EXPECT_EQ(read(dir_ / "x"), "1");
+}
+
+// A set of outputs is flushed whole before any target is replaced: when the last file cannot be
+// written (here: the file-size limit, as a full disk would), every old target survives.
+TEST_F(AtomicFileTest, CommitAllReplacesNothingWhenOneFileCannotBeFlushed) {
+  write_plain(dir_ / "a", "old a");
+  write_plain(dir_ / "b", "old b");
+  rlimit old{};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &old), 0);
+  const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);  // EFBIG instead of a signal
+  {
+    AtomicFile a(dir_ / "a"), b(dir_ / "b");
+    a.write("new a");
+    const std::size_t limit = 1 << 20;
+    b.write(std::string(limit - 10, 'x'));
+    rlimit small = old;
+    small.rlim_cur = limit;
+    ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+    b.write(std::string(100, 'y'));  // buffered: fails only when flushed
+    EXPECT_THROW(commit_all({&a, &b}), IoError);
+    ::setrlimit(RLIMIT_FSIZE, &old);
+  }
+  std::signal(SIGXFSZ, old_handler);
+  EXPECT_EQ(read(dir_ / "a"), "old a");
+  EXPECT_EQ(read(dir_ / "b"), "old b");
+  EXPECT_EQ(names(), (std::vector<std::string>{"a", "b"}));  // no temporary left
+}
+
+TEST_F(AtomicFileTest, CommitAllReplacesEveryTarget) {
+  AtomicFile a(dir_ / "a"), b(dir_ / "b");
+  a.write("1");
+  b.write("2");
+  commit_all({&a, &b});
+  EXPECT_EQ(read(dir_ / "a"), "1");
+  EXPECT_EQ(read(dir_ / "b"), "2");
+  EXPECT_EQ(names(), (std::vector<std::string>{"a", "b"}));
 }
 
 TEST_F(AtomicFileTest, RenameFailureLeavesNoTemporary) {
