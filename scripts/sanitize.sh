@@ -7,11 +7,13 @@ cd "$(dirname "$0")/.."
 build="${JUMPSIM_ASAN_BUILD:-build-asan}"
 jobs="${JUMPSIM_JOBS:-$(nproc)}"
 
-cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DJUMPSIM_SANITIZE=ON \
-  -DJUMPSIM_WERROR=ON >/dev/null
+# -O1 without -g: the sanitizers need no more, and it halves the build time on 2 cores.
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O1" \
+  -DJUMPSIM_SANITIZE=ON -DJUMPSIM_WERROR=ON >/dev/null
 cmake --build "$build" -j"$jobs"
 
 # Leaks count; a report aborts the process so that the test fails.
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
-ctest --test-dir "$build" --output-on-failure -j"$jobs" "$@"
+# The plotting scripts are Python (nothing to sanitize); the Release stage runs them.
+ctest --test-dir "$build" --output-on-failure -j"$jobs" -LE plots "$@"
