@@ -1,7 +1,8 @@
 // The real binary's error paths: one test per exit code (0, 2, 3, 4, 5), the one-line reason on
-// stderr, and outputs that are left untouched by config, usage and I/O errors and by SIGTERM/SIGINT.
-#include <gtest/gtest.h>
+// stderr, and outputs that are left untouched by config, usage and I/O errors and by
+// SIGTERM/SIGINT.
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -27,12 +28,7 @@ namespace {
 namespace fs = std::filesystem;
 using Snapshot = std::map<std::string, std::string>;  // file name → bytes
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using jumpsim::testing::slurp;
 
 bool contains(const std::string& s, const std::string& part) {
   return s.find(part) != std::string::npos;
@@ -69,7 +65,8 @@ class CliErrors : public ::testing::Test {
 
   static Snapshot snapshot(const fs::path& dir) {
     Snapshot s;
-    for (const auto& e : fs::directory_iterator(dir)) s[e.path().filename().string()] = slurp(e.path());
+    for (const auto& e : fs::directory_iterator(dir))
+      s[e.path().filename().string()] = slurp(e.path());
     return s;
   }
 
@@ -222,9 +219,17 @@ TEST_P(CliSignal, LeavesNoTemporaryFileAndTheOldOutputsIntact) {
   // t_end = 1e4 s with steps of at most 10 µs keeps it busy for seconds (it cannot end before the
   // step limit, 2e6 steps); a low sample rate keeps the temporary file small.
   const std::string out_s = out.string();
-  std::vector<std::string> args = {JUMPSIM_BIN, "run", std::string(JUMPSIM_SOURCE_DIR) + "/configs/paper.yaml",
-                                   "-q", "--out", out_s, "--set", "simulation.t_end=10000",
-                                   "--set", "simulation.sample_rate=10", "--set",
+  std::vector<std::string> args = {JUMPSIM_BIN,
+                                   "run",
+                                   std::string(JUMPSIM_SOURCE_DIR) + "/configs/paper.yaml",
+                                   "-q",
+                                   "--out",
+                                   out_s,
+                                   "--set",
+                                   "simulation.t_end=10000",
+                                   "--set",
+                                   "simulation.sample_rate=10",
+                                   "--set",
                                    "simulation.max_step=1e-5"};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());

@@ -39,12 +39,7 @@ fs::path fresh_dir(const std::string& name) {
   return d;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using jumpsim::testing::slurp;
 
 std::string config() { return jumpsim::testing::source_path("configs/paper.yaml"); }
 

@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 namespace jumpsim::testing {
@@ -20,6 +23,14 @@ template <class A, class B>
         return ::testing::AssertionFailure() << "entry (" << i << "," << j << "): " << a(i, j)
                                              << " vs " << b(i, j) << ", tol " << tol;
   return ::testing::AssertionSuccess();
+}
+
+// The whole content of a file ("" if it cannot be read).
+inline std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 inline std::string source_path(const std::string& rel) {

@@ -8,6 +8,7 @@
 
 #include "metrics.hpp"
 #include "results_csv.hpp"
+#include "test_helpers.hpp"
 
 namespace jumpsim {
 namespace {
@@ -21,12 +22,7 @@ fs::path fresh_dir(const std::string& name) {
   return d;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using jumpsim::testing::slurp;
 
 void spit(const fs::path& p, const std::string& text) {
   std::ofstream(p, std::ios::binary) << text;
