@@ -11,6 +11,7 @@
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <optional>
 #include <stdexcept>
@@ -88,14 +89,18 @@ Point solve_point(const PhaseContext& ctx, const State& x, const Trig* tr = null
   return pt;
 }
 
-void derivative(const PhaseContext& ctx, const State& x, State& dxdt, const Trig* tr) {
-  const Point pt = solve_point(ctx, x, tr);
+// f(x) from pt = solve_point(ctx, x).
+void derivative_of_point(const PhaseContext& ctx, const State& x, const Point& pt, State& dxdt) {
   const bool flight = phase_contact(ctx.phase) == Contact::flight;
   for (int i = 0; i < 3; ++i) dxdt[i] = x[5 + i];
   dxdt[3] = 0.0;                  // x ≡ 0 in every phase
   dxdt[4] = flight ? x[9] : 0.0;  // y ≡ 0 in support
   for (int i = 0; i < 5; ++i) dxdt[5 + i] = pt.acc.qdd[i];
   dxdt[10] = drive_power(pt.Gamma_b_act, pt.dphi_b, pt.Gamma_c_act, pt.dphi_c);  // (24)
+}
+
+void derivative(const PhaseContext& ctx, const State& x, State& dxdt, const Trig* tr) {
+  derivative_of_point(ctx, x, solve_point(ctx, x, tr), dxdt);
 }
 
 }  // namespace
@@ -333,6 +338,7 @@ class Runner {
     last_t_ = t;
     guards_ = active_guards(ctx_);
     for (Guard g : guards_) g0_[static_cast<int>(g)] = guard_value(g, ctx_, x);
+    system_.has_cached = false;  // the phase (and so f) may have changed
     stepper_.initialize(x, t, restart_dt_);
   }
 
@@ -440,6 +446,10 @@ class Runner {
     std::array<double, kGuardCount> g1{};
     State xs;
     const Point pt1 = solve_point(ctx_, x1);
+    // f(x1) is the next step's f(x0): the stepper's rhs call there returns it from the cache.
+    system_.cached_x = x1;
+    derivative_of_point(ctx_, x1, pt1, system_.cached_f);
+    system_.has_cached = true;
     for (Guard g : guards_) {
       const int gi = static_cast<int>(g);
       g1[gi] = guard_value(g, ctx_, x1, &pt1);
@@ -673,8 +683,16 @@ class Runner {
       ++self->rhs_evals_;
       state_derivative(self->ctx_, x, dxdt);
     }
+    // f at the last step end (set by handle_step, cleared by restart): returned when rhs is
+    // called with bitwise the same x, as the next step's f(x0).
+    State cached_x{}, cached_f{};
+    bool has_cached = false;
     // Raw-pointer forms for the implicit stepper (stepper_rosenbrock.hpp).
     void rhs(const double* xp, double* fp) {
+      if (has_cached && std::memcmp(xp, cached_x.data(), sizeof(State)) == 0) {
+        std::copy(cached_f.begin(), cached_f.end(), fp);
+        return;
+      }
       State x, f;
       std::copy(xp, xp + x.size(), x.begin());
       (*this)(x, f, 0.0);
