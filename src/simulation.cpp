@@ -393,7 +393,25 @@ class Runner {
   // Inside a support step, looks for an interior extremum of R_y on the dense output: the one-sided
   // slopes at both ends (and the midpoint, for a pair of extrema) say whether there is one; Brent's
   // method then finds it. A midpoint test alone misses extrema near the ends of long steps.
+  //
+  // Only the extrema that could change the summary are looked for: in the thrust only the peak
+  // counts (observe_R_y keeps no minimum there), and a step whose end values lie further than a
+  // margin from the running peak (or minimum) cannot hold a new one. The margin, a few times the
+  // variation of R_y over this step and the one before, bounds what an interior extremum can add
+  // to the end values of a smooth R_y over a step (about h² |R̈| / 8, where the previous step's
+  // change is about h² |R̈|).
   void refine_R_y(double t0, double t1, double R0, double R1) {
+    const Summary& m = sum();
+    const double margin =
+        4.0 * (std::abs(R1 - R0) + std::abs(R0 - prev_R_y_)) + 1e-9 * (std::abs(R0) + std::abs(R1));
+    const bool straighten = ctx_.phase == Phase::straighten;
+    const double peak = straighten ? m.R_y_peak_after_touchdown : m.R_y_peak;
+    const bool want_max = std::isnan(peak) || std::max(R0, R1) + margin >= peak;
+    const bool want_min =
+        straighten &&
+        (std::isnan(m.R_y_min_after_touchdown) || std::isnan(m.R_y_min_support) ||
+         std::min(R0, R1) - margin <= std::max(m.R_y_min_after_touchdown, m.R_y_min_support));
+    if (!want_max && !want_min) return;
     State xs;
     auto R_at = [&](double t) {
       stepper_.calc_state(t, xs);
@@ -403,12 +421,12 @@ class Runner {
     const double s0 = R_at(t0 + d) - R0, s1 = R1 - R_at(t1 - d);
     const double Rm = R_at(0.5 * (t0 + t1));
     const int bits = 40;
-    if ((s0 > 0 && s1 < 0) || Rm > std::max(R0, R1)) {
+    if (want_max && ((s0 > 0 && s1 < 0) || Rm > std::max(R0, R1))) {
       auto r =
           boost::math::tools::brent_find_minima([&](double t) { return -R_at(t); }, t0, t1, bits);
       observe_R_y(ctx_.phase, -r.second);
     }
-    if ((s0 < 0 && s1 > 0) || Rm < std::min(R0, R1)) {
+    if (want_min && ((s0 < 0 && s1 > 0) || Rm < std::min(R0, R1))) {
       auto r = boost::math::tools::brent_find_minima(R_at, t0, t1, bits);
       observe_R_y(ctx_.phase, r.second);
     }
@@ -479,6 +497,7 @@ class Runner {
       observe(s1);
       check_invariants(x1, pt1);
       for (Guard g : guards_) g0_[static_cast<int>(g)] = g1[static_cast<int>(g)];
+      prev_R_y_ = last_R_y_;
       last_R_y_ = s1.R_y;
       last_x_ = x1;
       last_t_ = t1;
@@ -528,7 +547,7 @@ class Runner {
     emit(after);     // the state is continuous here; only the torques jump
     observe(after);  // R_y jumps with the torque: its value just after the switch counts too
     restart(x, t);
-    last_R_y_ = after.R_y;
+    last_R_y_ = prev_R_y_ = after.R_y;
   }
 
   void on_guard(Guard g, double t, State x, const Sample& s) {
@@ -610,7 +629,7 @@ class Runner {
         emit(after);
         observe(after);
         restart(x, t);
-        last_R_y_ = after.R_y;
+        last_R_y_ = prev_R_y_ = after.R_y;
         return;
       }
     }
@@ -744,6 +763,7 @@ class Runner {
   State last_x_{};
   double last_t_ = 0.0;
   double last_R_y_ = 0.0;
+  double prev_R_y_ = 0.0;  // R_y at the step end before last_R_y_'s (margin of refine_R_y)
   double last_row_t_ = -1.0;
   std::int64_t next_sample_ = 0;
   std::int64_t rhs_evals_ = 0;
