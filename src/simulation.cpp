@@ -791,9 +791,7 @@ Result simulate(const Params& params, const SampleSink& sink) {
     }
     case Integrator::rosenbrock4_eigen: {
       using Stepper = Rosenbrock4Fixed<std::tuple_size_v<State>, 5>;  // (q[5], q̇[5], W)
-      Stepper stepper(o.atol, o.rtol, o.max_step);
-      stepper.set_norm_quadratures(false);  // W is a quadrature of the other states
-      Runner<Stepper> r(params, std::move(stepper), sink);
+      Runner<Stepper> r(params, Stepper(o.atol, o.rtol, o.max_step), sink);
       return r.run();
     }
     case Integrator::dopri5:

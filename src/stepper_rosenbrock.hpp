@@ -120,11 +120,6 @@ class Rosenbrock4Fixed {
 
   const Vector& current_state() const { return current_; }
 
-  // Whether the quadratures w enter the error norm (default: yes, as odeint's controller). They
-  // feed nothing back, so leaving them out lets the step size follow the positions and velocities
-  // alone.
-  void set_norm_quadratures(bool on) { norm_quadratures_ = NQ == 0 || on; }
-
   void calc_state(double t, Vector& out) const {
     const double s = (t - t_old_) / (t_ - t_old_), s1 = 1.0 - s;
     V::Map(out.data()) = x_old_ * s1 + s * (x_ + s1 * (cont3_ + s * cont4_));
@@ -287,14 +282,12 @@ class Rosenbrock4Fixed {
     xnew = xt + xerr;
 
     // Error norm and step-size control of rosenbrock4_controller.
-    // With norm_quadratures_ false, the quadratures (indices 2NQ..N-1) are left out of the norm.
-    const int n_norm = norm_quadratures_ ? N : 2 * NQ;
     double err = 0.0;
-    for (int i = 0; i < n_norm; ++i) {
+    for (int i = 0; i < N; ++i) {
       const double sk = atol_ + rtol_ * std::max(std::abs(x_[i]), std::abs(xnew[i]));
       err += xerr[i] * xerr[i] / (sk * sk);
     }
-    err = std::sqrt(err / n_norm);
+    err = std::sqrt(err / N);
     constexpr double safe = 0.9, fac1 = 5.0, fac2 = 1.0 / 6.0;
     double fac = std::max(fac2, std::min(fac1, std::pow(err, 0.25) / safe));
     double dt_new = dt / fac;
@@ -327,7 +320,7 @@ class Rosenbrock4Fixed {
   double atol_, rtol_, max_dt_;
   V x_ = V::Zero(), x_old_ = V::Zero(), cont3_ = V::Zero(), cont4_ = V::Zero();
   double t_ = 0, t_old_ = 0, dt_ = 0, dt_old_ = 0, err_old_ = 1;
-  bool first_step_ = true, last_rejected_ = false, structured_ = false, norm_quadratures_ = true;
+  bool first_step_ = true, last_rejected_ = false, structured_ = false;
   Linear lin_;
   Vector current_{};
 };
