@@ -3,8 +3,8 @@
 // report is a bug. Accepted configurations must also survive the round trip through get_value.
 #include <cstddef>
 #include <cstdint>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -34,8 +34,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(reinterpret_cast<const char*>(data), size);
   // The first line, when it looks like KEY=VALUE, doubles as a --set override on the rest.
   std::vector<std::string> overrides;
-  if (const auto nl = text.find('\n'); nl != std::string::npos && nl < 200 &&
-                                       text.find('=') < nl)
+  if (const auto nl = text.find('\n'); nl != std::string::npos && nl < 200 && text.find('=') < nl)
     overrides.push_back(text.substr(0, nl));
   for (const auto& ov : {std::vector<std::string>{}, overrides}) {
     try {

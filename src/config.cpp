@@ -1,16 +1,16 @@
 #include "config.hpp"
 
+#include <fmt/format.h>
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <fmt/format.h>
+#include <cstdlib>
 #include <fstream>
 #include <functional>
-#include <cerrno>
-#include <cstdlib>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -66,8 +66,12 @@ std::string expected_text(const Entry& e) {
 Entry number(std::string path, std::string unit, std::string meaning, double lo, double hi,
              bool lo_open, bool hi_open, std::function<double&(Params&)> ref) {
   Entry e;
-  e.spec = KeySpec{std::move(path), KeyKind::number, std::move(unit), std::move(meaning),
-                   range_text(lo, hi, lo_open, hi_open), {}};
+  e.spec = KeySpec{std::move(path),
+                   KeyKind::number,
+                   std::move(unit),
+                   std::move(meaning),
+                   range_text(lo, hi, lo_open, hi_open),
+                   {}};
   e.lo = lo;
   e.hi = hi;
   e.lo_open = lo_open;
@@ -85,9 +89,9 @@ void add_link(std::vector<Entry>& t, const std::string& name, Link Biped::*link)
   t.push_back(number(p + "inertia", "kg·m^2", "moment of inertia I_i about its centre of mass", 0,
                      kInf, true, true,
                      [link](Params& x) -> double& { return (x.biped.*link).inertia; }));
-  t.push_back(number(p + "com", "m", "distance s_i of its centre of mass from the lower joint, in (0, length)",
-                     0, kInf, true, true,
-                     [link](Params& x) -> double& { return (x.biped.*link).com; }));
+  t.push_back(number(
+      p + "com", "m", "distance s_i of its centre of mass from the lower joint, in (0, length)", 0,
+      kInf, true, true, [link](Params& x) -> double& { return (x.biped.*link).com; }));
 }
 
 std::vector<Entry> build_table() {
@@ -109,8 +113,9 @@ std::vector<Entry> build_table() {
       &ControlParams::crouch_knee_angle);
   ctl("crouch.torque_floor", "N·m", "lower limit of the crouch knee torque (keeps R_y > 0)", -kInf,
       0, true, false, &ControlParams::crouch_torque_floor);
-  ctl("crouch.switch_delta", "rad^2", "Delta of the crouch -> thrust test (phi_b - phi_b^d)^2 + gamma dphi_b^2 < Delta",
-      0, kInf, true, true, &ControlParams::switch_delta);
+  ctl("crouch.switch_delta", "rad^2",
+      "Delta of the crouch -> thrust test (phi_b - phi_b^d)^2 + gamma dphi_b^2 < Delta", 0, kInf,
+      true, true, &ControlParams::switch_delta);
   ctl("crouch.switch_gamma", "s^2", "gamma of that test", 0, kInf, false, true,
       &ControlParams::switch_gamma);
   ctl("thrust_torque", "N·m", "constant knee torque Gamma_bp of the thrust (20)", -1e7, 1e7, false,
@@ -121,16 +126,19 @@ std::vector<Entry> build_table() {
       true, false, &ControlParams::straight_knee_angle);
   ctl("torque_limit", "N·m", "optional |knee actuator torque| limit outside the crouch; 0 = off", 0,
       kInf, false, true, &ControlParams::torque_limit);
-  t.push_back(number("springs.k_knee", "N·m/rad", "knee spring stiffness k_b^s (22)", 0, kInf, false,
-                     true, [](Params& x) -> double& { return x.springs.k_knee; }));
+  t.push_back(number("springs.k_knee", "N·m/rad", "knee spring stiffness k_b^s (22)", 0, kInf,
+                     false, true, [](Params& x) -> double& { return x.springs.k_knee; }));
   t.push_back(number("springs.k_hip", "N·m/rad", "hip spring stiffness k_c^s (22)", 0, kInf, false,
                      true, [](Params& x) -> double& { return x.springs.k_hip; }));
   {
     Entry e;
-    e.spec = KeySpec{"landing.contact", KeyKind::choice, "",
+    e.spec = KeySpec{"landing.contact",
+                     KeyKind::choice,
+                     "",
                      "bilateral: feet stay down after touchdown (R_y < 0 is reported); "
                      "unilateral: the biped may leave the ground again",
-                     "bilateral | unilateral", {"bilateral", "unilateral"}};
+                     "bilateral | unilateral",
+                     {"bilateral", "unilateral"}};
     e.get_choice = [](const Params& x) {
       return std::string(x.sim.contact == ContactModel::bilateral ? "bilateral" : "unilateral");
     };
@@ -147,7 +155,9 @@ std::vector<Entry> build_table() {
   sim("t_end", "s", "end time of the run", 0, 1e4, true, false, &SimOptions::t_end);
   {
     Entry e;
-    e.spec = KeySpec{"simulation.integrator", KeyKind::choice, "",
+    e.spec = KeySpec{"simulation.integrator",
+                     KeyKind::choice,
+                     "",
                      "stepper: rosenbrock4_eigen (Kaps-Rentrop 4(3), linearly implicit, on "
                      "fixed-size Eigen; fastest on this stiff problem), rosenbrock4 (the same "
                      "method, odeint/uBLAS), dopri5 (odeint Dormand-Prince 5(4)), bulirsch_stoer "
@@ -184,8 +194,12 @@ std::vector<Entry> build_table() {
   {
     // The one integer key; set_checked() and get_value() handle it by kind.
     Entry e;
-    e.spec = KeySpec{"simulation.max_steps", KeyKind::integer, "",
-                     "step-count limit; more is a numerical failure", "[1, 1e12]", {}};
+    e.spec = KeySpec{"simulation.max_steps",
+                     KeyKind::integer,
+                     "",
+                     "step-count limit; more is a numerical failure",
+                     "[1, 1e12]",
+                     {}};
     e.lo = 1;
     e.hi = 1e12;
     e.lo_open = e.hi_open = false;
@@ -398,8 +412,8 @@ void walk(Params& p, const YAML::Node& node, const std::string& prefix, const st
                           vm.line + 1, vm.column + 1);
       if (e->spec.kind != KeyKind::choice && is_quoted(v))
         throw ConfigError(source, path, shown(v.Scalar()),
-                          "expected a number, not a quoted string (remove the quotes)",
-                          vm.line + 1, vm.column + 1);
+                          "expected a number, not a quoted string (remove the quotes)", vm.line + 1,
+                          vm.column + 1);
       set_checked(p, *e, v.Scalar(), source, vm.line + 1, vm.column + 1);
       marks[path] = Mark{vm.line + 1, vm.column + 1, ""};
     } else if (is_section(path)) {
@@ -420,8 +434,7 @@ void apply_overrides(Params& p, const std::vector<std::string>& overrides,
     if (eq == std::string::npos)
       throw ConfigError(origin, "", "", "expected key.path=value, e.g. control.thrust_torque=600");
     const std::string key = trim(std::string_view(o).substr(0, eq));
-    if (key.empty())
-      throw ConfigError(origin, "", "", "empty key: expected key.path=value");
+    if (key.empty()) throw ConfigError(origin, "", "", "empty key: expected key.path=value");
     set_value(p, key, std::string_view(o).substr(eq + 1), origin);
     marks[key] = Mark{-1, -1, origin};  // no longer the file's value
   }
@@ -469,8 +482,8 @@ void check_single_document(const std::string& yaml, const std::string& source) {
       throw ConfigError(source, "", "",
                         "YAML syntax error: unexpected content outside any mapping (a stray ',' "
                         "or flow indicator?)");
-  const auto extra = std::count(counter.has_content.begin() + (docs > 0 ? 1 : 0),
-                                counter.has_content.end(), true);
+  const auto extra =
+      std::count(counter.has_content.begin() + (docs > 0 ? 1 : 0), counter.has_content.end(), true);
   if (extra > 0)
     throw ConfigError(source, "", "",
                       fmt::format("{} YAML documents with content (separated by ---): expected "
@@ -530,10 +543,9 @@ std::optional<std::string> suggest_key(std::string_view wrong) {
   // that of the last component plus 2 when the sections differ (a key put in the wrong section).
   auto split = [](std::string_view path) {
     const auto dot = path.rfind('.');
-    return dot == std::string_view::npos
-               ? std::pair<std::string_view, std::string_view>{"", path}
-               : std::pair<std::string_view, std::string_view>{path.substr(0, dot),
-                                                               path.substr(dot + 1)};
+    return dot == std::string_view::npos ? std::pair<std::string_view, std::string_view>{"", path}
+                                         : std::pair<std::string_view, std::string_view>{
+                                               path.substr(0, dot), path.substr(dot + 1)};
   };
   const auto [wparent, wleaf] = split(wrong);
   std::vector<std::string> cands;
@@ -567,14 +579,15 @@ std::optional<std::string> suggest_key(std::string_view wrong) {
   return std::nullopt;
 }
 
-void set_value(Params& p, std::string_view path, std::string_view value, const std::string& origin) {
+void set_value(Params& p, std::string_view path, std::string_view value,
+               const std::string& origin) {
   const Entry* e = find_entry(path);
   if (!e) {
     const std::string k(path);
     throw ConfigError(origin, shown(k), shown(trim(value)),
-                      is_section(k) ? "is a section, not a key: give one of its keys, e.g. " +
-                                          first_key_in(k)
-                                    : unknown_key_message(k));
+                      is_section(k)
+                          ? "is a section, not a key: give one of its keys, e.g. " + first_key_in(k)
+                          : unknown_key_message(k));
   }
   set_checked(p, *e, value, origin, -1, -1);
 }

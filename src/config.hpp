@@ -31,9 +31,9 @@ enum class KeyKind { number, integer, choice };
 
 // One key of the schema.
 struct KeySpec {
-  std::string path;                  // e.g. "control.thrust_torque"
+  std::string path;  // e.g. "control.thrust_torque"
   KeyKind kind;
-  std::string unit;                  // SI unit, "" when dimensionless
+  std::string unit;  // SI unit, "" when dimensionless
   std::string meaning;
   std::string range;                 // human-readable valid range
   std::vector<std::string> choices;  // KeyKind::choice only

@@ -1,14 +1,13 @@
 // Configuration loading and validation (src/config.cpp): every bad input is refused at load, before
 // any integration, with a message that names the source, the key path, the value, what was
 // expected and line:column where known.
-#include "config.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 #include <vector>
 
+#include "config.hpp"
 #include "test_helpers.hpp"
 
 namespace jumpsim {
@@ -171,8 +170,9 @@ TEST(Config, AcceptedNumberSpellings) {
 TEST(Config, ParseNumberIsStrict) {
   EXPECT_EQ(parse_number(" 1.5 "), 1.5);
   EXPECT_EQ(parse_number("-2e-3"), -2e-3);
-  for (const char* bad : {"", " ", "+", "-", "+-1", "--1", "1e", "e5", "0x10", "nan", ".nan",
-                          "inf", "-inf", ".inf", "1e999", "-1e999", "1,5", "1_000", "one", "1.2.3"})
+  for (const char* bad :
+       {"",     " ",   "+",    "-",    "+-1",   "--1",    "1e",  "e5",    "0x10", "nan",
+        ".nan", "inf", "-inf", ".inf", "1e999", "-1e999", "1,5", "1_000", "one",  "1.2.3"})
     EXPECT_FALSE(parse_number(bad).has_value()) << "'" << bad << "'";
 }
 
@@ -182,11 +182,13 @@ TEST(Config, ErrorCarriesItsParts) {
   EXPECT_EQ(e.key(), "control.kp");
   EXPECT_EQ(e.value(), "-3");
   EXPECT_EQ(e.line(), 2);
-  EXPECT_EQ(std::string(e.what()), "t.yaml:2:7: control.kp = '-3': out of range: expected > 0 N·m/rad");
+  EXPECT_EQ(std::string(e.what()),
+            "t.yaml:2:7: control.kp = '-3': out of range: expected > 0 N·m/rad");
 }
 
 TEST(Config, MessagesShowLongOrControlValuesSafely) {
-  const std::string msg = error_of("control:\n  kv: \"a\\tb" + std::string(200, 'x') + "\"\n").what();
+  const std::string msg =
+      error_of("control:\n  kv: \"a\\tb" + std::string(200, 'x') + "\"\n").what();
   EXPECT_NE(msg.find("a\\x09b"), std::string::npos) << msg;
   EXPECT_LT(msg.size(), 200u) << msg;
 }
@@ -206,9 +208,9 @@ TEST(Config, FileErrorsNameTheFile) {
 
 // Each fixture in tests/configs/bad_*.yaml is refused, naming its file and a line.
 TEST(Config, BadFixtureFilesAreRefusedNamingTheFile) {
-  for (const char* f : {"bad_unknown_key.yaml", "bad_duplicate.yaml", "bad_nan.yaml",
-                        "bad_hex.yaml", "bad_list_value.yaml", "bad_com.yaml", "bad_syntax.yaml",
-                        "bad_section_scalar.yaml"}) {
+  for (const char* f :
+       {"bad_unknown_key.yaml", "bad_duplicate.yaml", "bad_nan.yaml", "bad_hex.yaml",
+        "bad_list_value.yaml", "bad_com.yaml", "bad_syntax.yaml", "bad_section_scalar.yaml"}) {
     const std::string path = testing::source_path(std::string("tests/configs/") + f);
     try {
       load_config_file(path);
