@@ -672,10 +672,10 @@ void add_sweep_commands(CLI::App& app, int& exit_code) {
   }
   {
     auto o = std::make_shared<OptimizeCliOptions>();
-    CLI::App* c = app.add_subcommand(
-        "optimize",
-        "Minimise a metric over one or more keys (Brent; coordinate-wise Brent for "
-        "several), optionally holding another metric by adjusting a key");
+    CLI::App* c =
+        app.add_subcommand("optimize",
+                           "Minimise a metric over one or more keys (Brent; NLopt Subplex for "
+                           "several), optionally holding another metric by adjusting a key");
     c->add_option("config", o->config, "YAML configuration (SI units)")->required();
     c->add_option("--minimize,-m", o->minimize, "metric to minimise, e.g. energy_total_J")
         ->required()
