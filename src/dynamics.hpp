@@ -21,12 +21,19 @@ struct Accel {
   double Gamma_c;  // total hip torque Γc that keeps x_G = 0, N·m
 };
 
-// sin and cos of α1..α3, the only transcendental part of the fast path: a caller that evaluates
-// the dynamics at several q̇ (or several α differing in one entry) computes them once.
-struct Trig {
-  double s[3], c[3];
+// The position-dependent part of the fast path, formed once per q: the entries of D, the
+// coefficients of C[q̇²] and gE[sin q], and the cofactors of the reduced 3×3 matrix. The dynamics
+// at several q̇ with the same q (the velocity columns of a Jacobian) reuse it.
+struct Posture {
+  Contact contact;
+  double k1s, k2s, k3s;  // Ki sin αi = −D(5, i), kg·m
+  double k1c, k2c, k3c;  // Ki cos αi = −D(4, i), kg·m
+  double c12, c13, c23;  // K2 l1 sin(α1 − α2), K3 l1 sin(α1 − α3), K3 l2 sin(α2 − α3)
+  double fl[3];          // D(5, i)/M in flight (the ÿ elimination), 0 in support
+  double Da3[3];         // row 3 of D's α columns (with ÿ eliminated in flight): gives Γc
+  double Ainv[3][3];     // inverse of the reduced 3×3 matrix (see posture_of)
 };
-Trig trig_of(const Vec5& q);
+Posture posture_of(const Model& m, Contact contact, const Trig& tr);
 
 // Fast path: eliminates Γc (sum of rows 2 and 3) and, in flight, ÿ (row 5), leaving a 3×3 solve.
 Accel constrained_dynamics(const Model& m, Contact contact, const Vec5& q, const Vec5& qd,
@@ -34,8 +41,101 @@ Accel constrained_dynamics(const Model& m, Contact contact, const Vec5& q, const
 // The same with tr = trig_of(q) given (q itself enters only through tr).
 Accel constrained_dynamics(const Model& m, Contact contact, const Trig& tr, const Vec5& qd,
                            double Gamma_b);
+// The same from a posture (q enters only through it).
+Accel constrained_dynamics(const Model& m, const Posture& P, const Vec5& qd, double Gamma_b);
 // Reference path: the full 5×5 system solved as written (used to cross-check the fast path).
 Accel constrained_dynamics_5x5(const Model& m, Contact contact, const Vec5& q, const Vec5& qd,
                                double Gamma_b);
+
+// The fast path's definitions, inline: a caller evaluating it in a loop (the stepper's stages, the
+// Jacobian's columns) keeps the posture in registers instead of storing and reloading it.
+
+inline Posture posture_of(const Model& m, Contact contact, const Trig& tr) {
+  // The entries of D and the coefficients of h from one sin/cos of each αi (the differences
+  // αi − αj by the angle-sum identities). Same formulas as inertia_matrix and bias_vector in
+  // model.cpp, which the 5×5 reference path uses and the tests compare against.
+  const double s1 = tr.s[0], c1 = tr.c[0];
+  const double s2 = tr.s[1], c2 = tr.c[1];
+  const double s3 = tr.s[2], c3 = tr.c[2];
+  const double cos12 = c1 * c2 + s1 * s2, sin12 = s1 * c2 - c1 * s2;  // of α1 − α2
+  const double cos13 = c1 * c3 + s1 * s3, sin13 = s1 * c3 - c1 * s3;  // of α1 − α3
+  const double cos23 = c2 * c3 + s2 * s3, sin23 = s2 * c3 - c2 * s3;  // of α2 − α3
+  const double d12 = m.K2 * m.l1 * cos12, d13 = m.K3 * m.l1 * cos13, d23 = m.K3 * m.l2 * cos23;
+  Posture P;
+  P.contact = contact;
+  P.k1c = m.K1 * c1, P.k2c = m.K2 * c2, P.k3c = m.K3 * c3;
+  P.k1s = m.K1 * s1, P.k2s = m.K2 * s2, P.k3s = m.K3 * s3;
+  P.c12 = m.K2 * m.l1 * sin12, P.c13 = m.K3 * m.l1 * sin13, P.c23 = m.K3 * m.l2 * sin23;
+  // Rows 1..3 of D's α columns (D is symmetric; its diagonal is constant).
+  double Da[3][3] = {{m.J1, d12, d13}, {d12, m.J2, d23}, {d13, d23, m.J3}};
+  const double D5[3] = {-P.k1s, -P.k2s, -P.k3s};
+  for (int i = 0; i < 3; ++i) P.fl[i] = 0.0;
+  if (contact == Contact::flight) {
+    // Row 5: D_5α α̈ + M ÿ + h5 = 0  ⇒  ÿ = −(D_5α α̈ + h5)/M; substitute into rows 1..3 (row 4
+    // has D(4, 5) = 0). D(i, 5) = D(5, i) for the α rows (symmetry).
+    for (int i = 0; i < 3; ++i) {
+      P.fl[i] = D5[i] / m.M;
+      for (int j = 0; j < 3; ++j) Da[i][j] -= P.fl[i] * D5[j];
+    }
+  }
+  for (int j = 0; j < 3; ++j) P.Da3[j] = Da[2][j];
+  // Γc enters rows 2 and 3 as +Γc and −Γc: their sum is free of it. The reduced matrix A (rows 1,
+  // 2 + 3 and 4; ẍ = 0 removes column 4) is a combination of rows of the positive definite D, well
+  // conditioned for every admissible posture: inverted by cofactors, no pivoting.
+  const double A[3][3] = {{Da[0][0], Da[0][1], Da[0][2]},
+                          {Da[1][0] + Da[2][0], Da[1][1] + Da[2][1], Da[1][2] + Da[2][2]},
+                          {-P.k1c, -P.k2c, -P.k3c}};
+  const double c00 = A[1][1] * A[2][2] - A[1][2] * A[2][1];
+  const double c01 = A[1][2] * A[2][0] - A[1][0] * A[2][2];
+  const double c02 = A[1][0] * A[2][1] - A[1][1] * A[2][0];
+  const double inv_det = 1.0 / (A[0][0] * c00 + A[0][1] * c01 + A[0][2] * c02);
+  P.Ainv[0][0] = c00 * inv_det;
+  P.Ainv[1][0] = c01 * inv_det;
+  P.Ainv[2][0] = c02 * inv_det;
+  P.Ainv[0][1] = (A[0][2] * A[2][1] - A[0][1] * A[2][2]) * inv_det;
+  P.Ainv[1][1] = (A[0][0] * A[2][2] - A[0][2] * A[2][0]) * inv_det;
+  P.Ainv[2][1] = (A[0][1] * A[2][0] - A[0][0] * A[2][1]) * inv_det;
+  P.Ainv[0][2] = (A[0][1] * A[1][2] - A[0][2] * A[1][1]) * inv_det;
+  P.Ainv[1][2] = (A[0][2] * A[1][0] - A[0][0] * A[1][2]) * inv_det;
+  P.Ainv[2][2] = (A[0][0] * A[1][1] - A[0][1] * A[1][0]) * inv_det;
+  return P;
+}
+
+inline Accel constrained_dynamics(const Model& m, const Posture& P, const Vec5& qd,
+                                  double Gamma_b) {
+  // h = C[q̇²] + gE[sin q].
+  const double w1 = qd[0] * qd[0], w2 = qd[1] * qd[1], w3 = qd[2] * qd[2];
+  const double h0 = P.c12 * w2 + P.c13 * w3 - m.g * P.k1s;
+  const double h1 = -P.c12 * w1 + P.c23 * w3 - m.g * P.k2s;
+  const double h2 = -P.c13 * w1 - P.c23 * w2 - m.g * P.k3s;
+  const double h3 = P.k1s * w1 + P.k2s * w2 + P.k3s * w3;
+  const double h4 = -P.k1c * w1 - P.k2c * w2 - P.k3c * w3 + m.M * m.g;
+  // Right-hand sides of rows 1..4 (B_b Γb − h), with ÿ eliminated in flight (fl = 0 in support).
+  const double r0 = Gamma_b - h0 + P.fl[0] * h4;
+  const double r1 = -Gamma_b - h1 + P.fl[1] * h4;
+  const double r2 = -h2 + P.fl[2] * h4;
+  const double b[3] = {r0, r1 + r2, -h3};
+  double a[3];
+  for (int k = 0; k < 3; ++k)
+    a[k] = P.Ainv[k][0] * b[0] + P.Ainv[k][1] * b[1] + P.Ainv[k][2] * b[2];
+
+  Accel out;
+  out.qdd << a[0], a[1], a[2], 0.0, 0.0;
+  // Row 3: Da_3 α̈ = r_3 − Γc.
+  out.Gamma_c = r2 - (P.Da3[0] * a[0] + P.Da3[1] * a[1] + P.Da3[2] * a[2]);
+  const double row5 = h4 - (P.k1s * a[0] + P.k2s * a[1] + P.k3s * a[2]);
+  if (P.contact == Contact::support) {
+    out.R_y = row5;  // row 5: D_5α α̈ + h5 = R_y
+  } else {
+    out.qdd[4] = -row5 / m.M;
+    out.R_y = 0.0;
+  }
+  return out;
+}
+
+inline Accel constrained_dynamics(const Model& m, Contact contact, const Trig& tr, const Vec5& qd,
+                                  double Gamma_b) {
+  return constrained_dynamics(m, posture_of(m, contact, tr), qd, Gamma_b);
+}
 
 }  // namespace jumpsim

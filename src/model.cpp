@@ -24,13 +24,60 @@ Model make_model(const Biped& p) {
   return m;
 }
 
+Trig trig_of(const Vec5& q) {
+  Trig tr;
+  for (int i = 0; i < 3; ++i) {
+    tr.s[i] = std::sin(q[i]);
+    tr.c[i] = std::cos(q[i]);
+  }
+  return tr;
+}
+
+bool trig_near(const Trig& tr0, const double delta[3], Trig& tr) {
+  for (int i = 0; i < 3; ++i)
+    if (!(std::abs(delta[i]) <= kTrigNearMax)) return false;
+  for (int i = 0; i < 3; ++i) {
+    // Truncation for |δ| ≤ 1/16: δ¹¹/11! < 2e-21 and δ¹²/12! < 1e-23, far below an ulp of the
+    // results; the identity adds the rounding of two products and a sum.
+    // Taylor coefficients as constants (multiplications only: a division costs ten of them).
+    constexpr double S1 = -1.0 / 6, S2 = 1.0 / 120, S3 = -1.0 / 5040, S4 = 1.0 / 362880;
+    constexpr double C1 = -1.0 / 2, C2 = 1.0 / 24, C3 = -1.0 / 720, C4 = 1.0 / 40320,
+                     C5 = -1.0 / 3628800;
+    const double d = delta[i], d2 = d * d;
+    const double sd = d + d * d2 * (S1 + d2 * (S2 + d2 * (S3 + d2 * S4)));
+    const double cd_minus_1 = d2 * (C1 + d2 * (C2 + d2 * (C3 + d2 * (C4 + d2 * C5))));
+    tr.s[i] = tr0.s[i] + (tr0.s[i] * cd_minus_1 + tr0.c[i] * sd);
+    tr.c[i] = tr0.c[i] + (tr0.c[i] * cd_minus_1 - tr0.s[i] * sd);
+  }
+  return true;
+}
+
 Mat5 inertia_matrix(const Model& m, const Vec5& q) {
+  // cos(αi − αj) evaluated directly: this form is the reference the fast paths are tested against.
   const double a1 = q[0], a2 = q[1], a3 = q[2];
   const double d12 = m.K2 * m.l1 * std::cos(a1 - a2);
   const double d13 = m.K3 * m.l1 * std::cos(a1 - a3);
   const double d23 = m.K3 * m.l2 * std::cos(a2 - a3);
   const double c1 = std::cos(a1), c2 = std::cos(a2), c3 = std::cos(a3);
   const double s1 = std::sin(a1), s2 = std::sin(a2), s3 = std::sin(a3);
+  Mat5 D;
+  // clang-format off
+  D << m.J1,       d12,        d13,        -m.K1 * c1, -m.K1 * s1,
+       d12,        m.J2,       d23,        -m.K2 * c2, -m.K2 * s2,
+       d13,        d23,        m.J3,       -m.K3 * c3, -m.K3 * s3,
+       -m.K1 * c1, -m.K2 * c2, -m.K3 * c3, m.M,        0.0,
+       -m.K1 * s1, -m.K2 * s2, -m.K3 * s3, 0.0,        m.M;
+  // clang-format on
+  return D;
+}
+
+Mat5 inertia_matrix(const Model& m, const Trig& tr) {
+  const double s1 = tr.s[0], s2 = tr.s[1], s3 = tr.s[2];
+  const double c1 = tr.c[0], c2 = tr.c[1], c3 = tr.c[2];
+  // cos(αi − αj) by the angle-difference identity.
+  const double d12 = m.K2 * m.l1 * (c1 * c2 + s1 * s2);
+  const double d13 = m.K3 * m.l1 * (c1 * c3 + s1 * s3);
+  const double d23 = m.K3 * m.l2 * (c2 * c3 + s2 * s3);
   Mat5 D;
   // clang-format off
   D << m.J1,       d12,        d13,        -m.K1 * c1, -m.K1 * s1,
@@ -89,23 +136,31 @@ double knee_angle(const Vec5& q) { return std::numbers::pi + q[0] - q[1]; }
 double hip_angle(const Vec5& q) { return std::numbers::pi + q[1] - q[2]; }
 
 Pose forward_kinematics(const Model& m, const Vec5& q) {
+  return forward_kinematics(m, trig_of(q), q);
+}
+
+Pose forward_kinematics(const Model& m, const Trig& tr, const Vec5& q) {
   const auto& p = m.biped;
-  auto dir = [](double alpha) { return Vec2(-std::sin(alpha), std::cos(alpha)); };
+  auto dir = [&tr](int i) { return Vec2(-tr.s[i], tr.c[i]); };
   Pose s;
   s.a = Vec2(q[3], q[4]);
-  s.b = s.a + m.l1 * dir(q[0]);
-  s.c = s.b + m.l2 * dir(q[1]);
-  s.d = s.c + m.l3 * dir(q[2]);
-  s.G1 = s.a + p.shin.com * dir(q[0]);
-  s.G2 = s.b + p.thigh.com * dir(q[1]);
-  s.G3 = s.c + p.trunk.com * dir(q[2]);
+  s.b = s.a + m.l1 * dir(0);
+  s.c = s.b + m.l2 * dir(1);
+  s.d = s.c + m.l3 * dir(2);
+  s.G1 = s.a + p.shin.com * dir(0);
+  s.G2 = s.b + p.thigh.com * dir(1);
+  s.G3 = s.c + p.trunk.com * dir(2);
   s.G = (p.shin.mass * s.G1 + p.thigh.mass * s.G2 + p.trunk.mass * s.G3) / m.M;
   return s;
 }
 
 CentreOfMass centre_of_mass(const Model& m, const Vec5& q, const Vec5& qd) {
-  const double s1 = std::sin(q[0]), s2 = std::sin(q[1]), s3 = std::sin(q[2]);
-  const double c1 = std::cos(q[0]), c2 = std::cos(q[1]), c3 = std::cos(q[2]);
+  return centre_of_mass(m, trig_of(q), q, qd);
+}
+
+CentreOfMass centre_of_mass(const Model& m, const Trig& tr, const Vec5& q, const Vec5& qd) {
+  const double s1 = tr.s[0], s2 = tr.s[1], s3 = tr.s[2];
+  const double c1 = tr.c[0], c2 = tr.c[1], c3 = tr.c[2];
   CentreOfMass G;
   G.x = q[3] - (m.K1 * s1 + m.K2 * s2 + m.K3 * s3) / m.M;  // (6)
   G.y = q[4] + (m.K1 * c1 + m.K2 * c2 + m.K3 * c3) / m.M;
@@ -125,18 +180,20 @@ double potential_energy(const Model& m, const Vec5& q) {
 }
 
 double angular_momentum_about_com(const Model& m, const Vec5& q, const Vec5& qd) {
+  return angular_momentum_about_com(m, trig_of(q), q, qd);
+}
+
+double angular_momentum_about_com(const Model& m, const Trig& tr, const Vec5& q, const Vec5& qd) {
   const auto& p = m.biped;
-  const Pose s = forward_kinematics(m, q);
+  const Pose s = forward_kinematics(m, tr, q);
   // Velocities of the link centres by differentiating the kinematics of Fig. 2 directly.
-  auto ddir = [](double alpha, double rate) {
-    return Vec2(-std::cos(alpha) * rate, -std::sin(alpha) * rate);
-  };
+  auto ddir = [&tr](int i, double rate) { return Vec2(-tr.c[i] * rate, -tr.s[i] * rate); };
   const Vec2 va(qd[3], qd[4]);
-  const Vec2 vb = va + m.l1 * ddir(q[0], qd[0]);
-  const Vec2 vc = vb + m.l2 * ddir(q[1], qd[1]);
-  const Vec2 v1 = va + p.shin.com * ddir(q[0], qd[0]);
-  const Vec2 v2 = vb + p.thigh.com * ddir(q[1], qd[1]);
-  const Vec2 v3 = vc + p.trunk.com * ddir(q[2], qd[2]);
+  const Vec2 vb = va + m.l1 * ddir(0, qd[0]);
+  const Vec2 vc = vb + m.l2 * ddir(1, qd[1]);
+  const Vec2 v1 = va + p.shin.com * ddir(0, qd[0]);
+  const Vec2 v2 = vb + p.thigh.com * ddir(1, qd[1]);
+  const Vec2 v3 = vc + p.trunk.com * ddir(2, qd[2]);
   const Vec2 vG = (p.shin.mass * v1 + p.thigh.mass * v2 + p.trunk.mass * v3) / m.M;
   auto cross = [](const Vec2& r, const Vec2& v) { return r.x() * v.y() - r.y() * v.x(); };
   return p.shin.inertia * qd[0] + p.thigh.inertia * qd[1] + p.trunk.inertia * qd[2] +

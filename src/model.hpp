@@ -48,8 +48,22 @@ struct Model {
 
 Model make_model(const Biped& biped);
 
+// sin and cos of α1..α3, the only transcendental part of the model: a caller that needs several
+// quantities at one q (or the dynamics at several q̇) computes them once.
+struct Trig {
+  double s[3], c[3];
+};
+Trig trig_of(const Vec5& q);
+// trig_of(q0 + δ) from tr0 = trig_of(q0) without a libm call, by the angle-sum identities with
+// sin δ and cos δ from their Taylor polynomials: for |δi| ≤ kTrigNearMax each result is within a
+// few ulp of std::sin/std::cos. Returns false (tr untouched) when some |δi| is larger or not
+// finite.
+inline constexpr double kTrigNearMax = 0.0625;
+bool trig_near(const Trig& tr0, const double delta[3], Trig& tr);
+
 // Inertia matrix D(α) of (1), symmetric positive definite (Appendix).
 Mat5 inertia_matrix(const Model& m, const Vec5& q);
+Mat5 inertia_matrix(const Model& m, const Trig& tr);  // the same, tr = trig_of(q)
 // Matrix C(α) of (1), acting on [q̇²] = (α̇1², α̇2², α̇3², ẋ², ẏ²) (Appendix).
 Mat5 coriolis_matrix(const Model& m, const Vec5& q);
 // g E [sin q] of (1): E = diag(−K1, −K2, −K3, 0, M), [sin q] = (sin α1, sin α2, sin α3, 0, 1).
@@ -70,12 +84,14 @@ struct Pose {
   Vec2 G;           // centre of mass of the biped, m
 };
 Pose forward_kinematics(const Model& m, const Vec5& q);
+Pose forward_kinematics(const Model& m, const Trig& tr, const Vec5& q);  // tr = trig_of(q)
 
 // Centre of mass (6) and its velocity (9): x_G, y_G, ẋ_G, ẏ_G.
 struct CentreOfMass {
   double x, y, dx, dy;
 };
 CentreOfMass centre_of_mass(const Model& m, const Vec5& q, const Vec5& qd);
+CentreOfMass centre_of_mass(const Model& m, const Trig& tr, const Vec5& q, const Vec5& qd);
 
 // Kinetic energy T = ½ q̇ᵀ D q̇, J.
 double kinetic_energy(const Model& m, const Vec5& q, const Vec5& qd);
@@ -84,5 +100,6 @@ double potential_energy(const Model& m, const Vec5& q);
 // Angular momentum about the centre of mass G, summed link by link from their own velocities
 // (independent of D), kg·m²/s, counter-clockwise positive.
 double angular_momentum_about_com(const Model& m, const Vec5& q, const Vec5& qd);
+double angular_momentum_about_com(const Model& m, const Trig& tr, const Vec5& q, const Vec5& qd);
 
 }  // namespace jumpsim

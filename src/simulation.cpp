@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <numbers>
 #include <optional>
 #include <stdexcept>
 
@@ -62,31 +63,56 @@ namespace {
 Vec5 q_of(const State& x) { return Vec5(x[0], x[1], x[2], x[3], x[4]); }
 Vec5 qd_of(const State& x) { return Vec5(x[5], x[6], x[7], x[8], x[9]); }
 
+// trig_of(x's α) from tr0 = trig_of(x0's α), x close to x0 (a point inside the step from x0).
+Trig trig_close_to(const double* x, const State& x0, const Trig& tr0) {
+  const double d[3] = {x[0] - x0[0], x[1] - x0[1], x[2] - x0[2]};
+  Trig tr;
+  return trig_near(tr0, d, tr) ? tr : trig_of(Vec5(x[0], x[1], x[2], 0.0, 0.0));
+}
+
 // Torques and accelerations at one state: the shared core of the right-hand side and the samples.
 struct Point {
+  Trig tr;  // sin/cos of α at this state (reused by the step-end checks and samples)
   Accel acc;
   double Gamma_b_act, Gamma_bs, Gamma_b, Gamma_cs, Gamma_c_act;
   double phi_b, phi_c, dphi_b, dphi_c;
 };
 
-// `tr`, when given, is trig_of(q) already computed by the caller.
-Point solve_point(const PhaseContext& ctx, const State& x, const Trig* tr = nullptr) {
-  const Vec5 q = q_of(x), qd = qd_of(x);
+// The torques around constrained_dynamics; `accel` solves for the accelerations given Γb.
+template <class AccelFn>
+Point solve_point_with(const PhaseContext& ctx, const State& x, const Trig& tr, AccelFn accel) {
   const Params& p = *ctx.params;
   Point pt;
-  pt.phi_b = knee_angle(q);
-  pt.phi_c = hip_angle(q);
-  pt.dphi_b = knee_rate(qd);
-  pt.dphi_c = hip_rate(qd);
+  pt.tr = tr;
+  pt.phi_b = std::numbers::pi + x[0] - x[1];  // knee_angle
+  pt.phi_c = std::numbers::pi + x[1] - x[2];  // hip_angle
+  pt.dphi_b = x[5] - x[6];                    // knee_rate
+  pt.dphi_c = x[6] - x[7];                    // hip_rate
   pt.Gamma_b_act =
       knee_actuator_torque(p.control, ctx.phase, ctx.floor_active, pt.phi_b, pt.dphi_b);
   pt.Gamma_bs = knee_spring_torque(p.springs, pt.phi_b);
   pt.Gamma_b = pt.Gamma_b_act + pt.Gamma_bs;  // (22)
-  pt.acc = tr ? constrained_dynamics(*ctx.model, phase_contact(ctx.phase), *tr, qd, pt.Gamma_b)
-              : constrained_dynamics(*ctx.model, phase_contact(ctx.phase), q, qd, pt.Gamma_b);
+  pt.acc = accel(qd_of(x), pt.Gamma_b);
   pt.Gamma_cs = hip_spring_torque(p.springs, pt.phi_c);
   pt.Gamma_c_act = pt.acc.Gamma_c - pt.Gamma_cs;  // the drive supplies what the spring does not
   return pt;
+}
+
+// `tr`, when given, is trig_of(q) already computed by the caller.
+Point solve_point(const PhaseContext& ctx, const State& x, const Trig* tr = nullptr) {
+  const Trig t = tr ? *tr : trig_of(q_of(x));
+  const Model& m = *ctx.model;
+  const Contact contact = phase_contact(ctx.phase);
+  return solve_point_with(ctx, x, t, [&](const Vec5& qd, double Gb) {
+    return constrained_dynamics(m, posture_of(m, contact, t), qd, Gb);
+  });
+}
+
+// The same with the posture of x's q given (only q̇ differs from where it was formed).
+Point solve_point(const PhaseContext& ctx, const State& x, const Trig& tr, const Posture& P) {
+  const Model& m = *ctx.model;
+  return solve_point_with(
+      ctx, x, tr, [&](const Vec5& qd, double Gb) { return constrained_dynamics(m, P, qd, Gb); });
 }
 
 // f(x) from pt = solve_point(ctx, x).
@@ -121,7 +147,7 @@ Sample evaluate(const PhaseContext& ctx, double t, const State& x) {
   s.phi_c = pt.phi_c;
   s.dphi_b = pt.dphi_b;
   s.dphi_c = pt.dphi_c;
-  s.G = centre_of_mass(m, s.q, s.qd);
+  s.G = centre_of_mass(m, pt.tr, s.q, s.qd);
   s.com_rise = s.G.y - (m.K1 + m.K2 + m.K3) / m.M;  // from the upright rest state (18)
   s.foot_rise = s.q[4];
   s.Gamma_b = pt.Gamma_b;
@@ -132,13 +158,13 @@ Sample evaluate(const PhaseContext& ctx, double t, const State& x) {
   s.Gamma_c_act = pt.Gamma_c_act;
   s.R_x = 0.0;
   s.R_y = pt.acc.R_y;
-  s.T = kinetic_energy(m, s.q, s.qd);
-  s.V = potential_energy(m, s.q);
+  s.T = 0.5 * s.qd.dot(inertia_matrix(m, pt.tr) * s.qd);  // kinetic_energy, from pt.tr
+  s.V = m.M * m.g * s.G.y;                                // potential_energy
   s.V_s = spring_energy(ctx.params->springs, pt.phi_b, pt.phi_c);
   s.W = x[10];
   s.P_b = pt.Gamma_b_act * pt.dphi_b;
   s.P_c = pt.Gamma_c_act * pt.dphi_c;
-  s.H_G = angular_momentum_about_com(m, s.q, s.qd);
+  s.H_G = angular_momentum_about_com(m, pt.tr, s.q, s.qd);
   return s;
 }
 
@@ -216,7 +242,8 @@ double guard_value(Guard g, const PhaseContext& ctx, const State& x, const Point
     case Guard::liftoff:
       return pt ? pt->acc.R_y : solve_point(ctx, x).acc.R_y;
     case Guard::apex:
-      return centre_of_mass(*ctx.model, q_of(x), qd_of(x)).dy;
+      return pt ? centre_of_mass(*ctx.model, pt->tr, q_of(x), qd_of(x)).dy
+                : centre_of_mass(*ctx.model, q_of(x), qd_of(x)).dy;
     case Guard::foot_apex:
       return x[9];
     case Guard::touchdown:
@@ -252,17 +279,17 @@ std::pair<double, double> power_residual(const PhaseContext& ctx, const State& x
   const Model& m = *ctx.model;
   const Vec5 q = q_of(x), qd = qd_of(x);
   const double w1 = qd[0], w2 = qd[1], w3 = qd[2], vx = qd[3], vy = qd[4];
-  const double s1 = std::sin(q[0]), s2 = std::sin(q[1]), s3 = std::sin(q[2]);
-  const double c1 = std::cos(q[0]), c2 = std::cos(q[1]), c3 = std::cos(q[2]);
-  const double dd12 = -m.K2 * m.l1 * std::sin(q[0] - q[1]) * (w1 - w2);
-  const double dd13 = -m.K3 * m.l1 * std::sin(q[0] - q[2]) * (w1 - w3);
-  const double dd23 = -m.K3 * m.l2 * std::sin(q[1] - q[2]) * (w2 - w3);
+  const double s1 = pt.tr.s[0], s2 = pt.tr.s[1], s3 = pt.tr.s[2];
+  const double c1 = pt.tr.c[0], c2 = pt.tr.c[1], c3 = pt.tr.c[2];
+  const double dd12 = -m.K2 * m.l1 * (s1 * c2 - c1 * s2) * (w1 - w2);  // sin(α1 − α2)
+  const double dd13 = -m.K3 * m.l1 * (s1 * c3 - c1 * s3) * (w1 - w3);
+  const double dd23 = -m.K3 * m.l2 * (s2 * c3 - c2 * s3) * (w2 - w3);
   // ½ q̇ᵀ Ḋ q̇: the diagonal of D is constant; each off-diagonal pair counts once.
   const double half_qDdq = dd12 * w1 * w2 + dd13 * w1 * w3 + dd23 * w2 * w3 +
                            (m.K1 * s1 * w1 * w1 + m.K2 * s2 * w2 * w2 + m.K3 * s3 * w3 * w3) * vx -
                            (m.K1 * c1 * w1 * w1 + m.K2 * c2 * w2 * w2 + m.K3 * c3 * w3 * w3) * vy;
-  const double dT = qd.dot(inertia_matrix(m, q) * pt.acc.qdd) + half_qDdq;
-  const double dV = m.M * m.g * centre_of_mass(m, q, qd).dy;
+  const double dT = qd.dot(inertia_matrix(m, pt.tr) * pt.acc.qdd) + half_qDdq;
+  const double dV = m.M * m.g * centre_of_mass(m, pt.tr, q, qd).dy;
   const double P = pt.Gamma_b * pt.dphi_b + pt.acc.Gamma_c * pt.dphi_c;
   return {std::abs(dT + dV - P), std::abs(P)};
 }
@@ -400,7 +427,7 @@ class Runner {
   // variation of R_y over this step and the one before, bounds what an interior extremum can add
   // to the end values of a smooth R_y over a step (about h² |R̈| / 8, where the previous step's
   // change is about h² |R̈|).
-  void refine_R_y(double t0, double t1, double R0, double R1) {
+  void refine_R_y(double t0, double t1, double R0, double R1, const State& x1, const Trig& tr1) {
     const Summary& m = sum();
     const double margin =
         4.0 * (std::abs(R1 - R0) + std::abs(R0 - prev_R_y_)) + 1e-9 * (std::abs(R0) + std::abs(R1));
@@ -415,7 +442,8 @@ class Runner {
     State xs;
     auto R_at = [&](double t) {
       stepper_.calc_state(t, xs);
-      return solve_point(ctx_, xs).acc.R_y;
+      const Trig tr = trig_close_to(xs.data(), x1, tr1);
+      return solve_point(ctx_, xs, &tr).acc.R_y;
     };
     const double d = 1e-4 * (t1 - t0);
     const double s0 = R_at(t0 + d) - R0, s1 = R1 - R_at(t1 - d);
@@ -447,10 +475,10 @@ class Runner {
     s.q = q_of(x);
     s.qd = qd_of(x);
     s.phi_b = pt.phi_b;
-    s.G = centre_of_mass(model_, s.q, s.qd);
+    s.G = centre_of_mass(model_, pt.tr, s.q, s.qd);
     s.R_y = pt.acc.R_y;
     if (phase_contact(ctx_.phase) == Contact::flight)
-      s.H_G = angular_momentum_about_com(model_, s.q, s.qd);
+      s.H_G = angular_momentum_about_com(model_, pt.tr, s.q, s.qd);
     return s;
   }
 
@@ -467,6 +495,7 @@ class Runner {
     // f(x1) is the next step's f(x0): the stepper's rhs call there returns it from the cache.
     system_.cached_x = x1;
     derivative_of_point(ctx_, x1, pt1, system_.cached_f);
+    system_.cached_tr = pt1.tr;
     system_.has_cached = true;
     for (Guard g : guards_) {
       const int gi = static_cast<int>(g);
@@ -493,7 +522,7 @@ class Runner {
       emit_samples_until(t1, true);
       const Sample s1 = step_end_sample(t1, x1, pt1);
       if (ctx_.phase == Phase::thrust || ctx_.phase == Phase::straighten)
-        refine_R_y(t0, t1, last_R_y_, s1.R_y);
+        refine_R_y(t0, t1, last_R_y_, s1.R_y, x1, pt1.tr);
       observe(s1);
       check_invariants(x1, pt1);
       for (Guard g : guards_) g0_[static_cast<int>(g)] = g1[static_cast<int>(g)];
@@ -702,20 +731,38 @@ class Runner {
       ++self->rhs_evals_;
       state_derivative(self->ctx_, x, dxdt);
     }
-    // f at the last step end (set by handle_step, cleared by restart): returned when rhs is
-    // called with bitwise the same x, as the next step's f(x0).
+    // f and sin/cos of α at the last step end (set by handle_step, cleared by restart; after a
+    // restart the first rhs call sets them): f is returned when rhs is called with bitwise the
+    // same x, as the next step's f(x0), and the stage points of the step take their sin/cos from
+    // the step start's by trig_near (they differ from x0 by a fraction of a step).
     State cached_x{}, cached_f{};
+    Trig cached_tr{};
     bool has_cached = false;
+    bool is_cached(const double* xp) const {
+      return has_cached && std::memcmp(xp, cached_x.data(), sizeof(State)) == 0;
+    }
+    Trig trig_at(const double* xp) const {
+      return has_cached ? trig_close_to(xp, cached_x, cached_tr)
+                        : trig_of(Vec5(xp[0], xp[1], xp[2], 0.0, 0.0));
+    }
     // Raw-pointer forms for the implicit stepper (stepper_rosenbrock.hpp).
     void rhs(const double* xp, double* fp) {
-      if (has_cached && std::memcmp(xp, cached_x.data(), sizeof(State)) == 0) {
+      if (is_cached(xp)) {
         std::copy(cached_f.begin(), cached_f.end(), fp);
         return;
       }
       State x, f;
       std::copy(xp, xp + x.size(), x.begin());
-      (*this)(x, f, 0.0);
+      ++self->rhs_evals_;
+      const Trig tr = trig_at(xp);
+      derivative(self->ctx_, x, f, &tr);
       std::copy(f.begin(), f.end(), fp);
+      if (!has_cached) {
+        cached_x = x;
+        cached_f = f;
+        cached_tr = tr;
+        has_cached = true;
+      }
     }
     // ∂f/∂x, 11×11 row-major. Rows of q are exact (q̇ → q, and ẏ → y in flight); the rows of q̈ and
     // Ẇ by forward differences in the only columns they depend on: α (0..2) and α̇ (5..7). D, h and
@@ -733,20 +780,26 @@ class Runner {
       std::fill(J, J + 121, 0.0);
       for (int i = 0; i < 3; ++i) J[11 * i + 5 + i] = 1.0;
       if (phase_contact(self->ctx_.phase) == Contact::flight) J[11 * 4 + 9] = 1.0;
-      // sin/cos of α once: the α̇ columns reuse them, each α column recomputes one pair.
-      const Trig tr0 = trig_of(q_of(x));
+      // sin/cos of α and the posture once: the α̇ columns reuse both (only q̇ differs), each α
+      // column shifts one sin/cos pair by trig_near and forms its posture.
+      const Trig tr0 = is_cached(xp) ? cached_tr : trig_of(q_of(x));
+      const Posture P0 = posture_of(self->model_, phase_contact(self->ctx_.phase), tr0);
       for (int j : {0, 1, 2, 5, 6, 7}) {
         State xh = x;
         xh[j] += 1.5e-8 * std::max(1.0, std::abs(x[j]));
         const double h = xh[j] - x[j];
-        Trig tr = tr0;
-        if (j < 3) {
-          tr.s[j] = std::sin(xh[j]);
-          tr.c[j] = std::cos(xh[j]);
-        }
         ++self->rhs_evals_;
-        derivative(self->ctx_, xh, f1, &tr);
-        for (int i = 5; i < 11; ++i) J[11 * i + j] = (f1[i] - f0[i]) / h;
+        if (j < 3) {
+          double d[3] = {0.0, 0.0, 0.0};
+          d[j] = h;
+          Trig tr;
+          if (!trig_near(tr0, d, tr)) tr = trig_of(q_of(xh));
+          derivative(self->ctx_, xh, f1, &tr);
+        } else {
+          derivative_of_point(self->ctx_, xh, solve_point(self->ctx_, xh, tr0, P0), f1);
+        }
+        const double inv_h = 1.0 / h;
+        for (int i = 5; i < 11; ++i) J[11 * i + j] = (f1[i] - f0[i]) * inv_h;
       }
     }
   };

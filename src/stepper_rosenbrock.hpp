@@ -132,11 +132,19 @@ class Rosenbrock4Fixed {
   using VR = Eigen::Matrix<double, NR, 1>;
   using MatR = Eigen::Matrix<double, NR, NR>;
 
+  // Whether every entry is finite, in one pass: an ∞ or NaN entry makes the sum ∞ or NaN. Entries
+  // so large that their sum overflows also answer false, which only sends the step to the dense
+  // path (Eigen's allFinite compares A − A entry by entry, several times slower).
+  template <class Mat>
+  static bool all_finite(const Mat& A) {
+    return std::isfinite(A.sum());
+  }
+
   // Whether J has the mechanical structure described above the class. A J with a non-finite entry
   // takes the dense path, which carries the NaN into the state (the reduced solve could lose it in
   // a 0·∞ or x/∞ and return a finite, wrong step).
   static bool has_structure(const RowMat& J) {
-    if (!J.allFinite()) return false;
+    if (!all_finite(J)) return false;
     for (int i = 0; i < NQ; ++i)
       for (int j = 0; j < N; ++j) {
         const double v = J(i, j);
@@ -151,36 +159,42 @@ class Rosenbrock4Fixed {
   // (cI − J), factored: dense, or reduced to the NQ unknowns. Reduced: with E = diag(e),
   // A = ∂v̇/∂p, B = ∂v̇/∂v, the velocity rows read M u = r_v + G r_p with
   //   M = c·diag(c e + 1 − e) − A E − B (c E + 1 − E),   G = A (1 − E)/c − B E + c E,
-  // so u = M⁻¹ r_v + (M⁻¹ G) r_p, both matrices formed once per try (M⁻¹ explicitly: NQ is small
-  // and M is dominated by its diagonal c² or c terms).
+  // so u = M⁻¹ (r_v + G r_p): M is LU-factored once per try (partial pivoting, by hand: Eigen's
+  // PartialPivLU goes through blocked kernels, several times slower at this size) and each of the
+  // six stage solves is a product with G and two triangular solves.
   struct Linear {
     const RowMat* J = nullptr;
     double c = 0;
     bool structured = false;
-    VR ev = VR::Zero();  // e as 0/1
-    MatR K1, K2;
+    std::array<bool, NR> e{};
+    double inv_c = 0;  // 1/c = γh
+    MatR G, LU;        // G; the L (unit, below the diagonal) and U factors of M, row-permuted
+    VR inv_diag;       // 1 / U(k, k)
+    std::array<int, NR> perm{};
     Eigen::PartialPivLU<Eigen::Matrix<double, N, N>> lu;
 
     void factor(const RowMat& Jm, double cc, bool use_structure) {
       J = &Jm;
       c = cc;
+      inv_c = 1.0 / cc;
       structured = use_structure;
       if (structured) {
-        MatR M, G;
+        MatR M;
         for (int j = 0; j < NQ; ++j) {
-          const bool e = Jm(j, NQ + j) == 1.0;
-          ev[j] = e ? 1.0 : 0.0;
-          const double Vj = e ? c : 1.0;
+          const bool ej = Jm(j, NQ + j) == 1.0;
+          e[j] = ej;
+          const double Vj = ej ? c : 1.0;
           for (int k = 0; k < NQ; ++k) {
             const double A = Jm(NQ + k, j), B = Jm(NQ + k, NQ + j);
-            M(k, j) = -(e ? A + B * Vj : B);
-            G(k, j) = e ? -B : A / c;
+            M(k, j) = -(ej ? A + B * Vj : B);
+            G(k, j) = ej ? -B : A / c;
           }
           M(j, j) += c * Vj;
-          G(j, j) += e ? c : 0.0;
+          G(j, j) += ej ? c : 0.0;
         }
         // An overflow in M (or a singular M): the dense path, which carries NaN into the state.
-        structured = M.allFinite() && gauss_jordan(M, G) && K1.allFinite() && K2.allFinite();
+        structured = all_finite(M) && all_finite(G) && lu_factor(M) && all_finite(LU) &&
+                     all_finite(inv_diag);
       }
       if (!structured) {
         Eigen::Matrix<double, N, N> A = -Jm;
@@ -189,47 +203,69 @@ class Rosenbrock4Fixed {
       }
     }
 
-    // [K1 K2] = M⁻¹ [I G] by Gauss–Jordan elimination with partial pivoting (Eigen's generic
-    // inverse goes through blocked LU and GEMM kernels, several times slower at this size).
-    bool gauss_jordan(MatR M, const MatR& G) {
-      K1.setIdentity();
-      K2 = G;
+    bool lu_factor(const MatR& M) {
+      LU = M;
+      for (int k = 0; k < NQ; ++k) perm[k] = k;
       for (int k = 0; k < NQ; ++k) {
         int piv = k;
         for (int i = k + 1; i < NQ; ++i)
-          if (std::abs(M(i, k)) > std::abs(M(piv, k))) piv = i;
-        if (!(M(piv, k) != 0.0)) return false;
+          if (std::abs(LU(i, k)) > std::abs(LU(piv, k))) piv = i;
+        if (!(LU(piv, k) != 0.0)) return false;
         if (piv != k) {
-          M.row(k).swap(M.row(piv));
-          K1.row(k).swap(K1.row(piv));
-          K2.row(k).swap(K2.row(piv));
+          LU.row(k).swap(LU.row(piv));
+          std::swap(perm[k], perm[piv]);
         }
-        const double inv = 1.0 / M(k, k);
-        M.row(k) *= inv;
-        K1.row(k) *= inv;
-        K2.row(k) *= inv;
-        for (int i = 0; i < NQ; ++i) {
-          if (i == k) continue;
-          const double f = M(i, k);
-          if (f == 0.0) continue;
-          M.row(i) -= f * M.row(k);
-          K1.row(i) -= f * K1.row(k);
-          K2.row(i) -= f * K2.row(k);
+        inv_diag[k] = 1.0 / LU(k, k);
+        for (int i = k + 1; i < NQ; ++i) {
+          const double l = LU(i, k) * inv_diag[k];
+          LU(i, k) = l;
+          for (int j = k + 1; j < NQ; ++j) LU(i, j) -= l * LU(k, j);
         }
       }
       return true;
     }
 
+    // M u = w.
+    VR lu_solve(const VR& w) const {
+      VR u;
+      for (int i = 0; i < NQ; ++i) {
+        double v = w[perm[i]];
+        for (int j = 0; j < i; ++j) v -= LU(i, j) * u[j];
+        u[i] = v;
+      }
+      for (int i = NQ - 1; i >= 0; --i) {
+        double v = u[i];
+        for (int j = i + 1; j < NQ; ++j) v -= LU(i, j) * u[j];
+        u[i] = v * inv_diag[i];
+      }
+      return u;
+    }
+
     V solve(const V& r) const {
       if (!structured) return lu.solve(r);
       const RowMat& Jm = *J;
-      const auto rp = r.template head<NR>();
-      const VR u = K1 * r.template segment<NR>(NQ) + K2 * rp;
+      VR w;
+      for (int k = 0; k < NQ; ++k) {
+        double v = r[NQ + k];
+        for (int j = 0; j < NQ; ++j) v += G(k, j) * r[j];
+        w[k] = v;
+      }
+      const VR u = lu_solve(w);
       V z;
-      z.template head<NR>() = ev.cwiseProduct(u) + (VR::Ones() - ev).cwiseProduct(rp) / c;
-      z.template segment<NR>(NQ) = ev.cwiseProduct(c * u - rp) + (VR::Ones() - ev).cwiseProduct(u);
-      for (int i = 2 * NQ; i < N; ++i)
-        z[i] = (r[i] + Jm.row(i).template head<2 * NR>().dot(z.template head<2 * NR>())) / c;
+      for (int i = 0; i < NQ; ++i) {
+        if (e[i]) {
+          z[i] = u[i];
+          z[NQ + i] = c * u[i] - r[i];
+        } else {
+          z[i] = r[i] * inv_c;
+          z[NQ + i] = u[i];
+        }
+      }
+      for (int i = 2 * NQ; i < N; ++i) {
+        double v = r[i];
+        for (int j = 0; j < 2 * NQ; ++j) v += Jm(i, j) * z[j];
+        z[i] = v * inv_c;
+      }
       return z;
     }
   };
@@ -289,7 +325,8 @@ class Rosenbrock4Fixed {
     }
     err = std::sqrt(err / N);
     constexpr double safe = 0.9, fac1 = 5.0, fac2 = 1.0 / 6.0;
-    double fac = std::max(fac2, std::min(fac1, std::pow(err, 0.25) / safe));
+    // x^(1/4) as two square roots: the same value to rounding, a fraction of pow's cost.
+    double fac = std::max(fac2, std::min(fac1, std::sqrt(std::sqrt(err)) / safe));
     double dt_new = dt / fac;
     // As odeint's controller: `err > 1` rejects, so a NaN error is accepted and the caller sees
     // the non-finite state (rejecting it would shrink dt until the step-adjustment limit).
@@ -301,7 +338,7 @@ class Rosenbrock4Fixed {
     if (first_step_) {
       first_step_ = false;
     } else {
-      double fac_pred = (dt_old_ / dt) * std::pow(err * err / err_old_, 0.25) / safe;
+      double fac_pred = (dt_old_ / dt) * std::sqrt(std::sqrt(err * err / err_old_)) / safe;
       fac_pred = std::max(fac2, std::min(fac1, fac_pred));
       fac = std::max(fac, fac_pred);
       dt_new = dt / fac;

@@ -106,5 +106,28 @@ TEST(Dynamics, GroundReactionAtRestIsWeight) {
   }
 }
 
+// The posture (the position-dependent part, formed once for the Jacobian's velocity columns)
+// gives the same accelerations at every q̇ as the full evaluation.
+TEST(Dynamics, PostureReusedAcrossVelocities) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> rate(-20, 20), torque(-500, 500);
+  for (Contact c : {Contact::support, Contact::flight}) {
+    for (int i = 0; i < 20; ++i) {
+      const auto [q, qd0] = constrained_state(rng, c);
+      const Posture P = posture_of(paper_model(), c, trig_of(q));
+      for (int k = 0; k < 5; ++k) {
+        Vec5 qd = qd0;
+        qd[k % 3] = rate(rng);
+        const double Gb = torque(rng);
+        const Accel a = constrained_dynamics(paper_model(), P, qd, Gb);
+        const Accel b = constrained_dynamics_5x5(paper_model(), c, q, qd, Gb);
+        EXPECT_TRUE(expect_near(a.qdd, b.qdd, 1e-9 * std::max(1.0, b.qdd.norm())));
+        EXPECT_NEAR(a.R_y, b.R_y, 1e-9 * std::max(1.0, std::abs(b.R_y)));
+        EXPECT_NEAR(a.Gamma_c, b.Gamma_c, 1e-9 * std::max(1.0, std::abs(b.Gamma_c)));
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace jumpsim

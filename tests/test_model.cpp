@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
+#include <cmath>
+#include <limits>
 #include <random>
 
 #include "model.hpp"
@@ -147,6 +149,49 @@ TEST(Model, AngularMomentumVanishesAtRestAndIsLinearInRates) {
     const double h1 = angular_momentum_about_com(m, q, qd);
     const double h2 = angular_momentum_about_com(m, q, 2.0 * qd);
     EXPECT_NEAR(h2, 2.0 * h1, 1e-9 * std::max(1.0, std::abs(h1)));
+  }
+}
+
+// trig_near (the stepper's stage points) agrees with libm to a few ulp over its whole range, and
+// declines outside it.
+TEST(Model, TrigNearMatchesLibm) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> ang(-1.6, 1.6), del(-kTrigNearMax, kTrigNearMax);
+  double worst = 0.0;
+  for (int n = 0; n < 20000; ++n) {
+    Vec5 q0;
+    q0 << ang(rng), ang(rng), ang(rng), 0, 0;
+    double d[3] = {del(rng), del(rng), n % 7 == 0 ? 0.0 : del(rng) * 1e-6};
+    Trig tr;
+    ASSERT_TRUE(trig_near(trig_of(q0), d, tr));
+    const Vec5 q = q0 + (Vec5() << d[0], d[1], d[2], 0, 0).finished();
+    for (int i = 0; i < 3; ++i) {
+      worst = std::max(worst, std::abs(tr.s[i] - std::sin(q[i])));
+      worst = std::max(worst, std::abs(tr.c[i] - std::cos(q[i])));
+    }
+  }
+  EXPECT_LT(worst, 8 * std::numeric_limits<double>::epsilon());
+  Trig tr = trig_of(Vec5::Zero());
+  const Trig before = tr;
+  const double too_far[3] = {0.0, 1.01 * kTrigNearMax, 0.0};
+  EXPECT_FALSE(trig_near(before, too_far, tr));
+  const double nan[3] = {std::nan(""), 0.0, 0.0};
+  EXPECT_FALSE(trig_near(before, nan, tr));
+  EXPECT_EQ(tr.s[1], before.s[1]);
+}
+
+// The overloads that take sin/cos precomputed are the same functions.
+TEST(Model, TrigOverloadsMatch) {
+  const Model& m = paper_model();
+  for (const auto& [q, qd] : random_states(50)) {
+    const Trig tr = trig_of(q);
+    EXPECT_TRUE(expect_near(inertia_matrix(m, tr), inertia_matrix(m, q), 1e-13));
+    const CentreOfMass a = centre_of_mass(m, tr, q, qd), b = centre_of_mass(m, q, qd);
+    EXPECT_DOUBLE_EQ(a.x, b.x);
+    EXPECT_DOUBLE_EQ(a.dy, b.dy);
+    EXPECT_TRUE(expect_near(forward_kinematics(m, tr, q).d, forward_kinematics(m, q).d, 0.0));
+    EXPECT_DOUBLE_EQ(angular_momentum_about_com(m, tr, q, qd),
+                     angular_momentum_about_com(m, q, qd));
   }
 }
 
