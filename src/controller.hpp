@@ -33,6 +33,15 @@ inline double pd_torque(const ControlParams& c, double phi, double phi_d, double
 double knee_actuator_torque(const ControlParams& c, Phase phase, bool floor_active, double phi_b,
                             double dphi_b);
 
+// Partial derivatives (∂/∂φb, ∂/∂φ̇b) of knee_actuator_torque at the same arguments: the PD gains
+// (−k_p, −k_v) where the PD acts unclamped, 0 where the torque is constant (thrust, the crouch
+// floor, the optional limit reached).
+struct TorqueGains {
+  double d_phi, d_dphi;
+};
+TorqueGains knee_actuator_gains(const ControlParams& c, Phase phase, bool floor_active,
+                                double phi_b, double dphi_b);
+
 // Spring torques (22): Γbs = k_b^s (π − φb), Γcs = k_c^s (π − φc), N·m.
 inline double knee_spring_torque(const SpringParams& s, double phi_b) {
   return s.k_knee * (3.141592653589793 - phi_b);

@@ -10,6 +10,98 @@ Accel constrained_dynamics(const Model& m, Contact contact, const Vec5& q, const
   return constrained_dynamics(m, posture_of(m, contact, trig_of(q)), qd, Gamma_b);
 }
 
+void constrained_dynamics_dalpha(const Model& m, const Posture& P, const Vec5& qd, const Accel& acc,
+                                 const double dGamma_b[3], Accel d[3]) {
+  const bool flight = P.contact == Contact::flight;
+  const double w[3] = {qd[0] * qd[0], qd[1] * qd[1], qd[2] * qd[2]};
+  const double a[3] = {acc.qdd[0], acc.qdd[1], acc.qdd[2]};
+  const double ks[3] = {P.k1s, P.k2s, P.k3s}, kc[3] = {P.k1c, P.k2c, P.k3c};
+  const double D5[3] = {-ks[0], -ks[1], -ks[2]};
+  const double h4 = -kc[0] * w[0] - kc[1] * w[1] - kc[2] * w[2] + m.M * m.g;
+  for (int j = 0; j < 3; ++j) {
+    // Derivatives of the posture's entries: only terms with αj change.
+    const double e12 = (j == 0) - (j == 1), e13 = (j == 0) - (j == 2), e23 = (j == 1) - (j == 2);
+    const double dd12 = -P.c12 * e12, dd13 = -P.c13 * e13, dd23 = -P.c23 * e23;  // of d_ik
+    const double dc12 = P.d12 * e12, dc13 = P.d13 * e13, dc23 = P.d23 * e23;     // of c_ik
+    double dks[3] = {0, 0, 0}, dkc[3] = {0, 0, 0};
+    dks[j] = kc[j];
+    dkc[j] = -ks[j];
+    double dD5[3], fl[3], dfl[3];
+    for (int i = 0; i < 3; ++i) {
+      dD5[i] = -dks[i];
+      fl[i] = P.fl[i];
+      dfl[i] = flight ? dD5[i] / m.M : 0.0;
+    }
+    // ∂A, rows as in posture_of: Da rows 1, 2 + 3 and row 4 (−Ki cos αi); Da = D − fl D5 in flight.
+    double dDa[3][3] = {{0, dd12, dd13}, {dd12, 0, dd23}, {dd13, dd23, 0}};
+    for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < 3; ++k) dDa[i][k] -= dfl[i] * D5[k] + fl[i] * dD5[k];
+    const double dA[3][3] = {{dDa[0][0], dDa[0][1], dDa[0][2]},
+                             {dDa[1][0] + dDa[2][0], dDa[1][1] + dDa[2][1], dDa[1][2] + dDa[2][2]},
+                             {-dkc[0], -dkc[1], -dkc[2]}};
+    // ∂h and ∂b.
+    const double dh0 = dc12 * w[1] + dc13 * w[2] - m.g * dks[0];
+    const double dh1 = -dc12 * w[0] + dc23 * w[2] - m.g * dks[1];
+    const double dh2 = -dc13 * w[0] - dc23 * w[1] - m.g * dks[2];
+    const double dh3 = dks[0] * w[0] + dks[1] * w[1] + dks[2] * w[2];
+    const double dh4 = -dkc[0] * w[0] - dkc[1] * w[1] - dkc[2] * w[2];
+    const double dr0 = dGamma_b[j] - dh0 + dfl[0] * h4 + fl[0] * dh4;
+    const double dr1 = -dGamma_b[j] - dh1 + dfl[1] * h4 + fl[1] * dh4;
+    const double dr2 = -dh2 + dfl[2] * h4 + fl[2] * dh4;
+    const double db[3] = {dr0, dr1 + dr2, -dh3};
+    double rhs[3], da[3];
+    for (int i = 0; i < 3; ++i)
+      rhs[i] = db[i] - (dA[i][0] * a[0] + dA[i][1] * a[1] + dA[i][2] * a[2]);
+    for (int i = 0; i < 3; ++i)
+      da[i] = P.Ainv[i][0] * rhs[0] + P.Ainv[i][1] * rhs[1] + P.Ainv[i][2] * rhs[2];
+    Accel& o = d[j];
+    o.qdd << da[0], da[1], da[2], 0.0, 0.0;
+    o.Gamma_c = dr2 - (dDa[2][0] * a[0] + dDa[2][1] * a[1] + dDa[2][2] * a[2]) -
+                (P.Da3[0] * da[0] + P.Da3[1] * da[1] + P.Da3[2] * da[2]);
+    const double drow5 = dh4 - (dks[0] * a[0] + dks[1] * a[1] + dks[2] * a[2]) -
+                         (ks[0] * da[0] + ks[1] * da[1] + ks[2] * da[2]);
+    if (flight) {
+      o.qdd[4] = -drow5 / m.M;
+      o.R_y = 0.0;
+    } else {
+      o.R_y = drow5;
+    }
+  }
+}
+
+void constrained_dynamics_dalphadot(const Model& m, const Posture& P, const Vec5& qd,
+                                    const double dGamma_b[3], Accel d[3]) {
+  const bool flight = P.contact == Contact::flight;
+  const double v[3] = {qd[0], qd[1], qd[2]};
+  const double ks[3] = {P.k1s, P.k2s, P.k3s}, kc[3] = {P.k1c, P.k2c, P.k3c};
+  for (int j = 0; j < 3; ++j) {
+    double dw[3] = {0, 0, 0};  // ∂(α̇i²)/∂α̇j
+    dw[j] = 2.0 * v[j];
+    const double dh0 = P.c12 * dw[1] + P.c13 * dw[2];
+    const double dh1 = -P.c12 * dw[0] + P.c23 * dw[2];
+    const double dh2 = -P.c13 * dw[0] - P.c23 * dw[1];
+    const double dh3 = ks[0] * dw[0] + ks[1] * dw[1] + ks[2] * dw[2];
+    const double dh4 = -(kc[0] * dw[0] + kc[1] * dw[1] + kc[2] * dw[2]);
+    const double dr0 = dGamma_b[j] - dh0 + P.fl[0] * dh4;
+    const double dr1 = -dGamma_b[j] - dh1 + P.fl[1] * dh4;
+    const double dr2 = -dh2 + P.fl[2] * dh4;
+    const double db[3] = {dr0, dr1 + dr2, -dh3};
+    double da[3];
+    for (int i = 0; i < 3; ++i)
+      da[i] = P.Ainv[i][0] * db[0] + P.Ainv[i][1] * db[1] + P.Ainv[i][2] * db[2];
+    Accel& o = d[j];
+    o.qdd << da[0], da[1], da[2], 0.0, 0.0;
+    o.Gamma_c = dr2 - (P.Da3[0] * da[0] + P.Da3[1] * da[1] + P.Da3[2] * da[2]);
+    const double drow5 = dh4 - (ks[0] * da[0] + ks[1] * da[1] + ks[2] * da[2]);
+    if (flight) {
+      o.qdd[4] = -drow5 / m.M;
+      o.R_y = 0.0;
+    } else {
+      o.R_y = drow5;
+    }
+  }
+}
+
 Accel constrained_dynamics_5x5(const Model& m, Contact contact, const Vec5& q, const Vec5& qd,
                                double Gamma_b) {
   const Mat5 D = inertia_matrix(m, q);

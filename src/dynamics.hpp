@@ -29,6 +29,7 @@ struct Posture {
   double k1s, k2s, k3s;  // Ki sin αi = −D(5, i), kg·m
   double k1c, k2c, k3c;  // Ki cos αi = −D(4, i), kg·m
   double c12, c13, c23;  // K2 l1 sin(α1 − α2), K3 l1 sin(α1 − α3), K3 l2 sin(α2 − α3)
+  double d12, d13, d23;  // K2 l1 cos(α1 − α2), K3 l1 cos(α1 − α3), K3 l2 cos(α2 − α3)
   double fl[3];          // D(5, i)/M in flight (the ÿ elimination), 0 in support
   double Da3[3];         // row 3 of D's α columns (with ÿ eliminated in flight): gives Γc
   double Ainv[3][3];     // inverse of the reduced 3×3 matrix (see posture_of)
@@ -43,6 +44,18 @@ Accel constrained_dynamics(const Model& m, Contact contact, const Trig& tr, cons
                            double Gamma_b);
 // The same from a posture (q enters only through it).
 Accel constrained_dynamics(const Model& m, const Posture& P, const Vec5& qd, double Gamma_b);
+// ∂/∂αj (j = 0, 1, 2 for α1..α3) of the solution `acc` = constrained_dynamics(m, P, qd, Γb) at
+// fixed q̇, where the knee torque Γb depends on α with ∂Γb/∂αj = dGamma_b[j]: differentiates
+// α̈ = A⁻¹ b as A⁻¹ (∂b − ∂A α̈), then Γc (row 3) and row 5 (R_y or ÿ). For the Jacobian of the
+// implicit stepper: three columns for the price of about one evaluation.
+void constrained_dynamics_dalpha(const Model& m, const Posture& P, const Vec5& qd, const Accel& acc,
+                                 const double dGamma_b[3], Accel d[3]);
+
+// The same for ∂/∂α̇j (j = 0, 1, 2), with ∂Γb/∂α̇j = dGamma_b[j]: A does not depend on α̇, and b
+// only through C[q̇²] (quadratic) and Γb.
+void constrained_dynamics_dalphadot(const Model& m, const Posture& P, const Vec5& qd,
+                                    const double dGamma_b[3], Accel d[3]);
+
 // Reference path: the full 5×5 system solved as written (used to cross-check the fast path).
 Accel constrained_dynamics_5x5(const Model& m, Contact contact, const Vec5& q, const Vec5& qd,
                                double Gamma_b);
@@ -66,6 +79,7 @@ inline Posture posture_of(const Model& m, Contact contact, const Trig& tr) {
   P.k1c = m.K1 * c1, P.k2c = m.K2 * c2, P.k3c = m.K3 * c3;
   P.k1s = m.K1 * s1, P.k2s = m.K2 * s2, P.k3s = m.K3 * s3;
   P.c12 = m.K2 * m.l1 * sin12, P.c13 = m.K3 * m.l1 * sin13, P.c23 = m.K3 * m.l2 * sin23;
+  P.d12 = d12, P.d13 = d13, P.d23 = d23;
   // Rows 1..3 of D's α columns (D is symmetric; its diagonal is constant).
   double Da[3][3] = {{m.J1, d12, d13}, {d12, m.J2, d23}, {d13, d23, m.J3}};
   const double D5[3] = {-P.k1s, -P.k2s, -P.k3s};

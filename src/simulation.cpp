@@ -129,7 +129,57 @@ void derivative(const PhaseContext& ctx, const State& x, State& dxdt, const Trig
   derivative_of_point(ctx, x, solve_point(ctx, x, tr), dxdt);
 }
 
+// ∂f/∂x at x (f0 = f(x), tr0 = trig_of(x's α)), 11×11 row-major. Rows of q are exact (q̇ → q, and
+// ẏ → y in flight); D, h and the torques do not depend on x, y, ẋ, ẏ or W, so the rows of q̈ and Ẇ
+// have entries only in the α (0..2) and α̇ (5..7) columns, all analytic: constrained_dynamics_dalpha
+// and _dalphadot, the controller's gains and the springs. (Forward differences, used before, were
+// off by h / 2|α̇j| relatively in the α̇ columns — q̈ is quadratic in α̇ — and cost six evaluations.)
+void jacobian_at(const PhaseContext& ctx, const State& x, const Trig& tr0, double* J) {
+  const Model& m = *ctx.model;
+  const Params& p = *ctx.params;
+  std::fill(J, J + 121, 0.0);
+  for (int i = 0; i < 3; ++i) J[11 * i + 5 + i] = 1.0;
+  if (phase_contact(ctx.phase) == Contact::flight) J[11 * 4 + 9] = 1.0;
+  const Posture P0 = posture_of(m, phase_contact(ctx.phase), tr0);
+
+  const Point pt = solve_point(ctx, x, tr0, P0);
+  const TorqueGains g =
+      knee_actuator_gains(p.control, ctx.phase, ctx.floor_active, pt.phi_b, pt.dphi_b);
+  // φb = π + α1 − α2 and φc = π + α2 − α3: their α-derivatives are ±1.
+  const double dphib[3] = {1.0, -1.0, 0.0}, dphic[3] = {0.0, 1.0, -1.0};
+  double dGb[3], dGb_act[3];
+  for (int j = 0; j < 3; ++j) {
+    dGb_act[j] = g.d_phi * dphib[j];
+    dGb[j] = dGb_act[j] - p.springs.k_knee * dphib[j];  // Γbs = k_b^s (π − φb)
+  }
+  Accel d[3];
+  constrained_dynamics_dalpha(m, P0, qd_of(x), pt.acc, dGb, d);
+  // Ẇ = |Γb_act φ̇b| + |Γc_act φ̇c| (24), with Γc_act = Γc − k_c^s (π − φc).
+  const double sb = pt.Gamma_b_act * pt.dphi_b < 0 ? -1.0 : 1.0;
+  const double sc = pt.Gamma_c_act * pt.dphi_c < 0 ? -1.0 : 1.0;
+  for (int j = 0; j < 3; ++j) {
+    for (int i = 0; i < 5; ++i) J[11 * (5 + i) + j] = d[j].qdd[i];
+    const double dGc_act = d[j].Gamma_c + p.springs.k_hip * dphic[j];
+    J[11 * 10 + j] = sb * dGb_act[j] * pt.dphi_b + sc * dGc_act * pt.dphi_c;
+  }
+
+  // α̇ columns; φ̇b = α̇1 − α̇2 and φ̇c = α̇2 − α̇3 enter Ẇ directly as well as through the torques.
+  double dGb_dot[3];
+  for (int j = 0; j < 3; ++j) dGb_dot[j] = g.d_dphi * dphib[j];
+  Accel dv[3];
+  constrained_dynamics_dalphadot(m, P0, qd_of(x), dGb_dot, dv);
+  for (int j = 0; j < 3; ++j) {
+    for (int i = 0; i < 5; ++i) J[11 * (5 + i) + 5 + j] = dv[j].qdd[i];
+    J[11 * 10 + 5 + j] = sb * (dGb_dot[j] * pt.dphi_b + pt.Gamma_b_act * dphib[j]) +
+                         sc * (dv[j].Gamma_c * pt.dphi_c + pt.Gamma_c_act * dphic[j]);
+  }
+}
+
 }  // namespace
+
+void state_jacobian(const PhaseContext& ctx, const State& x, double* J) {
+  jacobian_at(ctx, x, trig_of(q_of(x)), J);
+}
 
 void state_derivative(const PhaseContext& ctx, const State& x, State& dxdt) {
   derivative(ctx, x, dxdt, nullptr);
@@ -764,43 +814,15 @@ class Runner {
         has_cached = true;
       }
     }
-    // ∂f/∂x, 11×11 row-major. Rows of q are exact (q̇ → q, and ẏ → y in flight); the rows of q̈ and
-    // Ẇ by forward differences in the only columns they depend on: α (0..2) and α̇ (5..7). D, h and
-    // the torques do not depend on x, y, ẋ, ẏ or W.
-    void jacobian(const double* xp, double* J) {
-      State x, f0;
+    // ∂f/∂x, 11×11 row-major (state_jacobian).
+    void jacobian(const double* xp, double* J) { jacobian(xp, nullptr, J); }
+    // The same, with f(x) given (Rosenbrock4Fixed has it; the analytic Jacobian does not need it).
+    void jacobian(const double* xp, const double* /*f0*/, double* J) {
+      State x;
       std::copy(xp, xp + x.size(), x.begin());
-      (*this)(x, f0, 0.0);
-      jacobian(xp, f0.data(), J);
-    }
-    // The same, with f0 = f(x) given (Rosenbrock4Fixed has it already).
-    void jacobian(const double* xp, const double* f0, double* J) {
-      State x, f1;
-      std::copy(xp, xp + x.size(), x.begin());
-      std::fill(J, J + 121, 0.0);
-      for (int i = 0; i < 3; ++i) J[11 * i + 5 + i] = 1.0;
-      if (phase_contact(self->ctx_.phase) == Contact::flight) J[11 * 4 + 9] = 1.0;
-      // sin/cos of α and the posture once: the α̇ columns reuse both (only q̇ differs), each α
-      // column shifts one sin/cos pair by trig_near and forms its posture.
       const Trig tr0 = is_cached(xp) ? cached_tr : trig_of(q_of(x));
-      const Posture P0 = posture_of(self->model_, phase_contact(self->ctx_.phase), tr0);
-      for (int j : {0, 1, 2, 5, 6, 7}) {
-        State xh = x;
-        xh[j] += 1.5e-8 * std::max(1.0, std::abs(x[j]));
-        const double h = xh[j] - x[j];
-        ++self->rhs_evals_;
-        if (j < 3) {
-          double d[3] = {0.0, 0.0, 0.0};
-          d[j] = h;
-          Trig tr;
-          if (!trig_near(tr0, d, tr)) tr = trig_of(q_of(xh));
-          derivative(self->ctx_, xh, f1, &tr);
-        } else {
-          derivative_of_point(self->ctx_, xh, solve_point(self->ctx_, xh, tr0, P0), f1);
-        }
-        const double inv_h = 1.0 / h;
-        for (int i = 5; i < 11; ++i) J[11 * i + j] = (f1[i] - f0[i]) * inv_h;
-      }
+      ++self->rhs_evals_;  // the point itself (the Jacobian's entries are formulas at it)
+      jacobian_at(self->ctx_, x, tr0, J);
     }
   };
 

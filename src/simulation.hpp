@@ -149,6 +149,9 @@ struct PhaseContext {
 Sample evaluate(const PhaseContext& ctx, double t, const State& x);
 // d/dt of the state, as integrated.
 void state_derivative(const PhaseContext& ctx, const State& x, State& dxdt);
+// ∂(state_derivative)/∂x, 11×11 row-major, as the implicit stepper uses it: exact in the position
+// rows and α columns, forward differences in the α̇ columns.
+void state_jacobian(const PhaseContext& ctx, const State& x, double* J);
 // Rest state (18): α = 0, x = y = 0, q̇ = 0, W = 0.
 State initial_state();
 

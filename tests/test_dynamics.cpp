@@ -129,5 +129,40 @@ TEST(Dynamics, PostureReusedAcrossVelocities) {
   }
 }
 
+// The analytic α-derivatives against central differences of the dynamics itself.
+TEST(Dynamics, AlphaDerivativesMatchCentralDifferences) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> torque(-500, 500), slope(-5e4, 5e4);
+  const Model& m = paper_model();
+  for (Contact c : {Contact::support, Contact::flight}) {
+    for (int n = 0; n < 20; ++n) {
+      const auto [q, qd] = constrained_state(rng, c);
+      const double Gb0 = torque(rng), dGb[3] = {slope(rng), slope(rng), 0.0};
+      auto at = [&](const Vec5& qq) {
+        // Γb(α) linear in α1, α2 with the slopes dGb (as a PD on the knee angle is).
+        const double Gb = Gb0 + dGb[0] * (qq[0] - q[0]) + dGb[1] * (qq[1] - q[1]);
+        return constrained_dynamics(m, c, qq, qd, Gb);
+      };
+      const Posture P = posture_of(m, c, trig_of(q));
+      Accel d[3];
+      constrained_dynamics_dalpha(m, P, qd, constrained_dynamics(m, P, qd, Gb0), dGb, d);
+      for (int j = 0; j < 3; ++j) {
+        const double h = 1e-6;
+        Vec5 qp = q, qm = q;
+        qp[j] += h;
+        qm[j] -= h;
+        const Accel ap = at(qp), am = at(qm);
+        const Vec5 fd = (ap.qdd - am.qdd) / (2 * h);
+        const double scale = std::max(1.0, fd.norm());
+        EXPECT_TRUE(expect_near(d[j].qdd, fd, 1e-6 * scale)) << "contact " << int(c) << " j " << j;
+        EXPECT_NEAR(d[j].Gamma_c, (ap.Gamma_c - am.Gamma_c) / (2 * h),
+                    1e-6 * std::max(1.0, std::abs(d[j].Gamma_c)));
+        EXPECT_NEAR(d[j].R_y, (ap.R_y - am.R_y) / (2 * h),
+                    1e-6 * std::max(1.0, std::abs(d[j].R_y)));
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace jumpsim

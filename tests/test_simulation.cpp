@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <map>
+#include <random>
 
 #include "csv_writer.hpp"
 #include "simulation.hpp"
@@ -317,6 +318,87 @@ TEST(Simulation, UnilateralContactLetsTheBipedHopAgain) {
   for (const Event& e : r.events) liftoff |= e.name == "liftoff";
   EXPECT_TRUE(liftoff);
   EXPECT_TRUE(r.warnings.empty());
+}
+
+// The stepper's Jacobian against central differences of the right-hand side, at states of a jump
+// with springs, in every phase, with and without the crouch floor and the optional torque limit.
+TEST(Simulation, JacobianMatchesCentralDifferences) {
+  Params p;
+  p.springs.k_knee = 75.0;
+  p.springs.k_hip = 61.0;
+  const Model m = make_model(p.biped);
+  std::vector<Sample> states;
+  int n = 0;
+  simulate(p, [&](const Sample& s) {
+    if (n++ % 40 == 0) states.push_back(s);
+  });
+  ASSERT_GT(states.size(), 30u);
+  std::size_t checked = 0, entries = 0;
+  for (const Sample& smp : states) {
+    for (int variant = 0; variant < 2; ++variant) {
+      Params pc = p;
+      bool floor = false;
+      if (variant == 1) {
+        if (smp.phase == Phase::crouch)
+          floor = true;
+        else
+          pc.control.torque_limit = 50.0;  // clamped almost everywhere outside the thrust
+      }
+      const PhaseContext ctx{&m, &pc, smp.phase, floor};
+      State x{};
+      for (int i = 0; i < 5; ++i) {
+        x[i] = smp.q[i];
+        x[5 + i] = smp.qd[i];
+      }
+      x[10] = smp.W;
+      double J[121];
+      state_jacobian(ctx, x, J);
+      for (int j = 0; j < 11; ++j) {
+        // Central differences with one Richardson step: truncation O(h⁴), rounding ≈ ε |f| / h.
+        const double h = 1e-4 * std::max(1.0, std::abs(x[j]));
+        auto central = [&](double hh, State& fmax) {
+          State xp = x, xm = x, fp, fm, d;
+          xp[j] += hh;
+          xm[j] -= hh;
+          state_derivative(ctx, xp, fp);
+          state_derivative(ctx, xm, fm);
+          for (int i = 0; i < 11; ++i) {
+            d[i] = (fp[i] - fm[i]) / (2 * hh);
+            fmax[i] = std::max({fmax[i], std::abs(fp[i]), std::abs(fm[i])});
+          }
+          return d;
+        };
+        // Where a kink of the model lies within ±h — a power |Γ φ̇| of (24) through zero, or the
+        // torque limit engaging — a difference quotient means nothing: such columns are skipped
+        // (the W row alone for a power sign change).
+        auto signs = [&](double dx) {
+          State xs = x;
+          xs[j] += dx;
+          const Sample e = evaluate(ctx, 0.0, xs);
+          const bool clamped =
+              pc.control.torque_limit > 0 && std::abs(e.Gamma_b_act) >= pc.control.torque_limit;
+          return std::array<int, 3>{e.P_b > 0, e.P_c > 0, clamped};
+        };
+        const auto s0 = signs(0.0), sp = signs(h), sm = signs(-h);
+        entries += 11;
+        if (s0[2] != sp[2] || s0[2] != sm[2]) continue;
+        const bool w_smooth = s0[0] == sp[0] && s0[0] == sm[0] && s0[1] == sp[1] &&
+                              s0[1] == sm[1] && std::abs(x[5] - x[6]) > 0 &&
+                              std::abs(x[6] - x[7]) > 0;
+        State fmax{};
+        const State d1 = central(h, fmax), d2 = central(h / 2, fmax);
+        for (int i = 0; i < 11; ++i) {
+          if (i == 10 && !w_smooth) continue;
+          ++checked;
+          const double fd = (4 * d2[i] - d1[i]) / 3;
+          const double tol = 1e-6 * std::max(1.0, std::abs(fd)) + 1e-11 * fmax[i] / h;
+          EXPECT_NEAR(J[11 * i + j], fd, tol)
+              << "t " << smp.t << " variant " << variant << " row " << i << " col " << j;
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 9 * entries / 10);  // the kinks skip only a few
 }
 
 }  // namespace
