@@ -4,29 +4,6 @@
 
 namespace jumpsim {
 
-double knee_actuator_torque(const ControlParams& c, Phase phase, bool floor_active, double phi_b,
-                            double dphi_b) {
-  double tau = 0.0;
-  switch (phase) {
-    case Phase::crouch:
-      // The limiter is a mode, not a max(): the floor holds exactly while it is active.
-      return floor_active ? c.crouch_torque_floor
-                          : pd_torque(c, phi_b, c.crouch_knee_angle, dphi_b);
-    case Phase::thrust:
-      tau = c.thrust_torque;
-      break;
-    case Phase::flight_ascent:
-    case Phase::straighten:
-      tau = pd_torque(c, phi_b, c.straight_knee_angle, dphi_b);
-      break;
-    case Phase::flight_descent:
-      tau = pd_torque(c, phi_b, c.touchdown_knee_angle, dphi_b);
-      break;
-  }
-  if (c.torque_limit > 0.0) tau = std::clamp(tau, -c.torque_limit, c.torque_limit);
-  return tau;
-}
-
 TorqueGains knee_actuator_gains(const ControlParams& c, Phase phase, bool floor_active,
                                 double phi_b, double dphi_b) {
   const TorqueGains pd{-c.kp, -c.kv}, none{0.0, 0.0};

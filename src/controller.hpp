@@ -1,6 +1,8 @@
 // Knee control (19)–(20) and the passive springs (22).
 #pragma once
 
+#include <algorithm>
+
 #include "phases.hpp"
 
 namespace jumpsim {
@@ -29,9 +31,30 @@ inline double pd_torque(const ControlParams& c, double phi, double phi_d, double
 }
 
 // Actuator knee torque Γb_act for a phase. `floor_active` is the crouch limiter's discrete mode,
-// switched only at located events so that the right-hand side is smooth within a step.
-double knee_actuator_torque(const ControlParams& c, Phase phase, bool floor_active, double phi_b,
-                            double dphi_b);
+// switched only at located events so that the right-hand side is smooth within a step. (Inline:
+// it is evaluated in every right-hand side.)
+inline double knee_actuator_torque(const ControlParams& c, Phase phase, bool floor_active,
+                                   double phi_b, double dphi_b) {
+  double tau = 0.0;
+  switch (phase) {
+    case Phase::crouch:
+      // The limiter is a mode, not a max(): the floor holds exactly while it is active.
+      return floor_active ? c.crouch_torque_floor
+                          : pd_torque(c, phi_b, c.crouch_knee_angle, dphi_b);
+    case Phase::thrust:
+      tau = c.thrust_torque;
+      break;
+    case Phase::flight_ascent:
+    case Phase::straighten:
+      tau = pd_torque(c, phi_b, c.straight_knee_angle, dphi_b);
+      break;
+    case Phase::flight_descent:
+      tau = pd_torque(c, phi_b, c.touchdown_knee_angle, dphi_b);
+      break;
+  }
+  if (c.torque_limit > 0.0) tau = std::clamp(tau, -c.torque_limit, c.torque_limit);
+  return tau;
+}
 
 // Partial derivatives (∂/∂φb, ∂/∂φ̇b) of knee_actuator_torque at the same arguments: the PD gains
 // (−k_p, −k_v) where the PD acts unclamped, 0 where the torque is constant (thrust, the crouch

@@ -2,6 +2,7 @@
 
 #include <Eigen/LU>
 #include <cmath>
+#include <type_traits>
 
 namespace jumpsim {
 
@@ -18,7 +19,8 @@ void constrained_dynamics_dalpha(const Model& m, const Posture& P, const Vec5& q
   const double ks[3] = {P.k1s, P.k2s, P.k3s}, kc[3] = {P.k1c, P.k2c, P.k3c};
   const double D5[3] = {-ks[0], -ks[1], -ks[2]};
   const double h4 = -kc[0] * w[0] - kc[1] * w[1] - kc[2] * w[2] + m.M * m.g;
-  for (int j = 0; j < 3; ++j) {
+  // One column per αj, j a constant so that the zero patterns below fold away.
+  auto column = [&]<int j>(std::integral_constant<int, j>) {
     // Derivatives of the posture's entries: only terms with αj change.
     const double e12 = (j == 0) - (j == 1), e13 = (j == 0) - (j == 2), e23 = (j == 1) - (j == 2);
     const double dd12 = -P.c12 * e12, dd13 = -P.c13 * e13, dd23 = -P.c23 * e23;  // of d_ik
@@ -66,7 +68,10 @@ void constrained_dynamics_dalpha(const Model& m, const Posture& P, const Vec5& q
     } else {
       o.R_y = drow5;
     }
-  }
+  };
+  column(std::integral_constant<int, 0>{});
+  column(std::integral_constant<int, 1>{});
+  column(std::integral_constant<int, 2>{});
 }
 
 void constrained_dynamics_dalphadot(const Model& m, const Posture& P, const Vec5& qd,

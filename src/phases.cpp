@@ -18,9 +18,4 @@ std::string_view phase_name(Phase p) {
   return "unknown";
 }
 
-Contact phase_contact(Phase p) {
-  return (p == Phase::flight_ascent || p == Phase::flight_descent) ? Contact::flight
-                                                                   : Contact::support;
-}
-
 }  // namespace jumpsim

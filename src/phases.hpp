@@ -18,6 +18,9 @@ enum class Phase {
 inline constexpr int kPhaseCount = 5;
 
 std::string_view phase_name(Phase p);
-Contact phase_contact(Phase p);
+inline Contact phase_contact(Phase p) {
+  return (p == Phase::flight_ascent || p == Phase::flight_descent) ? Contact::flight
+                                                                   : Contact::support;
+}
 
 }  // namespace jumpsim
