@@ -66,7 +66,7 @@ class Rosenbrock4Stepper {
 // computed once per step (reused when a try is rejected, since x does not change). Same interface
 // as Rosenbrock4Stepper, except that the system provides
 //   void jacobian(const double* x, const double* f, double* J);   // f = f(x), already computed
-// so that a finite-difference Jacobian need not evaluate f(x) again.
+// so that a finite-difference Jacobian would not need to evaluate f(x) again.
 //
 // The linear systems (I/(γh) − J) z = r. With NQ = 0, an N×N PartialPivLU. With NQ > 0 the state
 // is read as (p[NQ], v[NQ], w[N − 2NQ]) — positions, velocities and quadratures — and where J has
