@@ -1,7 +1,7 @@
 # Google Benchmark programs (JUMPSIM_BUILD_BENCH=ON) and the work-precision table.
 find_package(benchmark REQUIRED)
 
-foreach(name bench_dynamics bench_jump)
+foreach(name bench_dynamics bench_jump bench_csv)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE jumpsim_io benchmark::benchmark_main jumpsim_warnings)
   target_compile_definitions(${name} PRIVATE JUMPSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -62,11 +62,15 @@ int do_run(const RunOptions& o) {
   SampleSink sink;
   if (!o.no_timeseries) {
     ts.emplace(dir / "timeseries.csv");
+    // Rows go into one 64 KiB piece at a time, reserved once (with room for the row that crosses
+    // the mark), so the buffer never regrows; each full piece goes to the temporary file.
+    constexpr std::size_t kPiece = std::size_t{1} << 16;
+    buf.reserve(kPiece + kMaxTimeseriesRowChars);
     const std::string h = timeseries_header();
     buf.append(h.data(), h.data() + h.size());
     sink = [&](const Sample& s) {
       append_timeseries_row(buf, s);
-      if (buf.size() > (1u << 16)) {  // flush in 64 KiB pieces: the buffer never regrows
+      if (buf.size() >= kPiece) {
         ts->write(std::string_view(buf.data(), buf.size()));
         buf.clear();
       }
