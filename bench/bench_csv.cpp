@@ -1,9 +1,12 @@
-// Cost of writing timeseries.csv, piece by piece, on the 1810 samples of the paper's jump
+// Cost of writing timeseries.csv, piece by piece, on the 1809 samples of the paper's jump
 // (configs/paper.yaml):
 //   BM_format_rows            append_timeseries_row: the rows as written (ns/row, bytes/s)
 //   BM_format_rows_fmt_compile the former writer (fmt::format_to(FMT_COMPILE(",{}")) per column
 //                             through a table of getters), kept here as the reference
-//   BM_format_numbers_fmt     fmt::format_to_n("{}") per number, no row logic (the floor of fmt)
+//   BM_format_numbers_fmt     fmt::format_to_n("{}") per number, no row logic
+//   BM_dragonbox_only         fmt's dragonbox::to_decimal alone per nonzero number: the floor of
+//                             any shortest round-trip writer
+//   BM_write_number           write_number per nonzero number (dragonbox + digits + layout)
 //   BM_write_file/{0,1}       a 1 MB file through AtomicFile: write + rename with (1) or without
 //                             (0) the fsync (kernel CPU: page cache copy, writeback, metadata)
 //   BM_jump_sink/{0,1,2}      one whole jump with no sink (0), a sink that only counts (1), and
