@@ -185,9 +185,12 @@ void state_derivative(const PhaseContext& ctx, const State& x, State& dxdt) {
   derivative(ctx, x, dxdt, nullptr);
 }
 
-Sample evaluate(const PhaseContext& ctx, double t, const State& x) {
+namespace {
+
+// evaluate() with tr = trig_of(x's α) given.
+Sample evaluate_with(const PhaseContext& ctx, double t, const State& x, const Trig& tr) {
   const Model& m = *ctx.model;
-  const Point pt = solve_point(ctx, x);
+  const Point pt = solve_point(ctx, x, &tr);
   Sample s;
   s.t = t;
   s.phase = ctx.phase;
@@ -216,6 +219,12 @@ Sample evaluate(const PhaseContext& ctx, double t, const State& x) {
   s.P_c = pt.Gamma_c_act * pt.dphi_c;
   s.H_G = angular_momentum_about_com(m, pt.tr, s.q, s.qd);
   return s;
+}
+
+}  // namespace
+
+Sample evaluate(const PhaseContext& ctx, double t, const State& x) {
+  return evaluate_with(ctx, t, x, trig_of(q_of(x)));
 }
 
 namespace {
@@ -424,7 +433,10 @@ class Runner {
     last_row_t_ = s.t;
   }
 
-  void emit_samples_until(double t_hi, bool inclusive) {
+  // The rows at the sample times up to t_hi, from the dense output of the last step. With
+  // (x1, tr1) the step end and its sin/cos, the rows take theirs by trig_close_to.
+  void emit_samples_until(double t_hi, bool inclusive, const State* x1 = nullptr,
+                          const Trig* tr1 = nullptr) {
     if (!sink_) return;
     const double rate = params_.sim.sample_rate;
     State xs;
@@ -434,7 +446,8 @@ class Runner {
       ++next_sample_;
       if (tk <= last_row_t_) continue;
       stepper_.calc_state(tk, xs);
-      emit(evaluate(ctx_, tk, xs));
+      emit(x1 ? evaluate_with(ctx_, tk, xs, trig_close_to(xs.data(), *x1, *tr1))
+              : evaluate(ctx_, tk, xs));
     }
   }
 
@@ -569,7 +582,7 @@ class Runner {
 
     const bool hits_end = t1 >= o.t_end && !(fired && t_fire <= o.t_end);
     if (!fired && !hits_end) {
-      emit_samples_until(t1, true);
+      emit_samples_until(t1, true, &x1, &pt1.tr);
       const Sample s1 = step_end_sample(t1, x1, pt1);
       if (ctx_.phase == Phase::thrust || ctx_.phase == Phase::straighten)
         refine_R_y(t0, t1, last_R_y_, s1.R_y, x1, pt1.tr);
