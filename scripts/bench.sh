@@ -26,7 +26,7 @@ row() { printf '| %-44s | %14s |\n' "$1" "$2"; }
 fmt() { awk -F, -v n="$1" '$1 == n { printf "%.1f %s", $2, $3 }' "$tmp/gb.csv"; }
 
 { gb bench_dynamics 'BM_rhs|BM_impact|BM_fast|BM_5x5|BM_evaluate'
-  gb bench_jump 'BM_jump/(dopri5|rosenbrock4_eigen)_(default|rtol1e-10)$'; } >"$tmp/gb.csv"
+  gb bench_jump 'BM_jump/(dopri5|rosenbrock4_eigen)_(default|default_sink|rtol1e-10)$'; } >"$tmp/gb.csv"
 
 # CLI end to end: hyperfine if installed, else a loop timed with date +%s%N (median of runs).
 cli() {  # label, extra args
@@ -53,14 +53,28 @@ row "constrained_dynamics (3x3), support"  "$(fmt BM_fast_support)"
 row "constrained_dynamics_5x5, support"    "$(fmt BM_5x5_support)"
 row "impact map touchdown_impact"          "$(fmt BM_impact)"
 row "evaluate (full Sample)"               "$(fmt BM_evaluate/support)"
-row "jump, dopri5, rtol 1e-8 (default)"    "$(fmt BM_jump/dopri5_default)"
+row "jump, dopri5, rtol 1e-7 (config's tol)" "$(fmt BM_jump/dopri5_default)"
 row "jump, dopri5, rtol 1e-10"             "$(fmt BM_jump/dopri5_rtol1e-10)"
-row "jump, rosenbrock4_eigen, rtol 1e-7"   "$(fmt BM_jump/rosenbrock4_eigen_default)"
+row "jump, rosenbrock4_eigen, rtol 1e-7 (default)" "$(fmt BM_jump/rosenbrock4_eigen_default)"
+row "  the same, 1 kHz rows evaluated"     "$(fmt BM_jump/rosenbrock4_eigen_default_sink)"
 row "jump, rosenbrock4_eigen, rtol 1e-10"  "$(fmt BM_jump/rosenbrock4_eigen_rtol1e-10)"
 row "CLI jumpsim run paper.yaml"           "$(cli with_csv)"
 row "CLI jumpsim run paper.yaml --no-timeseries" "$(cli no_csv --no-timeseries)"
+# CPU time (task-clock) of the CLI, median of $runs, when perf is installed.
+if command -v perf >/dev/null && perf stat -x, -e task-clock true >/dev/null 2>&1; then
+  cpu() {  # label, extra args
+    local ts=()
+    for ((i = 0; i < runs; i++)); do
+      ts+=($(perf stat -x, -e task-clock "$build/jumpsim" run configs/paper.yaml -q -o "$tmp/out" "$@" \
+        2>&1 >/dev/null | awk -F, '/task-clock/ {print $1}'))
+    done
+    printf '%s\n' "${ts[@]}" | sort -g | awk '{v[NR]=$1} END {printf "%.2f ms", v[int((NR+1)/2)]}'
+  }
+  row "CLI CPU (perf stat task-clock), with CSV"  "$(cpu)"
+  row "CLI CPU, --no-timeseries"                  "$(cpu --no-timeseries)"
+fi
 if [[ -x bench/bench_sweep.sh ]]; then
   echo
   echo "sweep throughput (bench/bench_sweep.sh):"
-  bench/bench_sweep.sh "$build" || echo "(bench_sweep.sh failed)"
+  JUMPSIM="$root/$build/jumpsim" bench/bench_sweep.sh 1000 || echo "(bench_sweep.sh failed)"
 fi
