@@ -1,16 +1,20 @@
 // Cost of writing timeseries.csv, piece by piece, on the 1809 samples of the paper's jump
 // (configs/paper.yaml):
-//   BM_format_rows            append_timeseries_row: the rows as written (ns/row, bytes/s)
+//   BM_format_rows            append_timeseries_row, shortest round trip (--round-trip): the rows
+//                             as written (ns/row, bytes/s)
+//   BM_format_rows_g12        append_timeseries_row, 12 significant digits (the default)
 //   BM_format_rows_fmt_compile the former writer (fmt::format_to(FMT_COMPILE(",{}")) per column
 //                             through a table of getters), kept here as the reference
 //   BM_format_numbers_fmt     fmt::format_to_n("{}") per number, no row logic
 //   BM_dragonbox_only         fmt's dragonbox::to_decimal alone per nonzero number: the floor of
 //                             any shortest round-trip writer
 //   BM_write_number           write_number per nonzero number (dragonbox + digits + layout)
+//   BM_write_number_g12       write_number_g12 per nonzero number (scaling + digits + layout)
 //   BM_write_file/{0,1}       a 1 MB file through AtomicFile: write + rename with (1) or without
 //                             (0) the fsync (kernel CPU: page cache copy, writeback, metadata)
-//   BM_jump_sink/{0,1,2}      one whole jump with no sink (0), a sink that only counts (1), and
-//                             the formatting sink of `jumpsim run` minus the file (2)
+//   BM_jump_sink/{0,1,2,3}    one whole jump with no sink (0), a sink that only counts (1), and
+//                             the formatting sink of `jumpsim run` minus the file (2: default,
+//                             12 digits; 3: --round-trip)
 // CPU time is process CPU (user + system), which is what `perf stat -e task-clock` counts.
 #include <benchmark/benchmark.h>
 #include <fcntl.h>
@@ -114,7 +118,15 @@ void run_rows(benchmark::State& st) {
                        static_cast<std::int64_t>(bytes));
 }
 
-void BM_format_rows(benchmark::State& st) { run_rows<append_timeseries_row>(st); }
+void append_round_trip(fmt::memory_buffer& out, const Sample& s) {
+  append_timeseries_row(out, s, NumberFormat::round_trip);
+}
+void append_g12(fmt::memory_buffer& out, const Sample& s) {
+  append_timeseries_row(out, s, NumberFormat::digits12);
+}
+
+void BM_format_rows(benchmark::State& st) { run_rows<append_round_trip>(st); }
+void BM_format_rows_g12(benchmark::State& st) { run_rows<append_g12>(st); }
 void BM_format_rows_fmt_compile(benchmark::State& st) { run_rows<append_row_fmt_compile>(st); }
 
 void BM_format_numbers_fmt(benchmark::State& st) {
@@ -156,12 +168,13 @@ void BM_dragonbox_only(benchmark::State& st) {
       benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
-void BM_write_number(benchmark::State& st) {
+template <char* (*Write)(char*, double) noexcept>
+void run_numbers(benchmark::State& st) {
   const std::vector<double> v = paper_numbers(true);
   char tmp[kNumberScratchChars];
   for (auto _ : st)
     for (double x : v) {
-      char* e = write_number(tmp, x);
+      char* e = Write(tmp, x);
       benchmark::DoNotOptimize(e);
       benchmark::ClobberMemory();
     }
@@ -170,6 +183,9 @@ void BM_write_number(benchmark::State& st) {
       static_cast<double>(v.size()) * 1e-9,
       benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
+
+void BM_write_number(benchmark::State& st) { run_numbers<write_number>(st); }
+void BM_write_number_g12(benchmark::State& st) { run_numbers<write_number_g12>(st); }
 
 void BM_write_file(benchmark::State& st) {
   const bool fsync_it = st.range(0) != 0;
@@ -212,9 +228,9 @@ void BM_jump_sink(benchmark::State& st) {
       benchmark::DoNotOptimize(s);
       ++rows;
     };
-  if (mode == 2)
-    sink = [&buf](const Sample& s) {
-      append_timeseries_row(buf, s);
+  if (mode >= 2)
+    sink = [&buf, mode](const Sample& s) {
+      append_timeseries_row(buf, s, mode == 2 ? NumberFormat::digits12 : NumberFormat::round_trip);
       if (buf.size() > (1u << 16)) buf.clear();
     };
   for (auto _ : st) {
@@ -225,11 +241,13 @@ void BM_jump_sink(benchmark::State& st) {
 }
 
 BENCHMARK(BM_format_rows)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_format_rows_g12)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_format_rows_fmt_compile)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_format_numbers_fmt)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_dragonbox_only)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_write_number)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_write_number_g12)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_write_file)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_jump_sink)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_jump_sink)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -47,6 +47,7 @@ struct RunOptions {
   std::vector<std::string> sets;
   bool quiet = false;
   bool no_timeseries = false;
+  bool round_trip = false;
   bool plot = false;
 };
 
@@ -68,8 +69,9 @@ int do_run(const RunOptions& o) {
     buf.reserve(kPiece + kMaxTimeseriesRowChars);
     const std::string h = timeseries_header();
     buf.append(h.data(), h.data() + h.size());
-    sink = [&](const Sample& s) {
-      append_timeseries_row(buf, s);
+    const NumberFormat format = o.round_trip ? NumberFormat::round_trip : NumberFormat::digits12;
+    sink = [&, format](const Sample& s) {
+      append_timeseries_row(buf, s, format);
       if (buf.size() >= kPiece) {
         ts->write(std::string_view(buf.data(), buf.size()));
         buf.clear();
@@ -137,6 +139,9 @@ void add_run_command(CLI::App& app, int& exit_code) {
   run->add_flag("--quiet,-q", opts->quiet, "print nothing but errors");
   run->add_flag("--no-timeseries", opts->no_timeseries,
                 "skip timeseries.csv (events and summary only)");
+  run->add_flag("--round-trip", opts->round_trip,
+                "write timeseries.csv numbers in shortest round-trip form (they read back as the "
+                "exact doubles) instead of 12 significant digits");
   run->add_flag("--plot", opts->plot, "draw the figures (scripts/plot_run.py) after the run");
   run->callback([opts, &exit_code] { exit_code = guarded("run", [&] { return do_run(*opts); }); });
 }

@@ -1,5 +1,6 @@
 // CSV output: the time series (one row per sample and event) and the event table.
-// Numbers in shortest round-trip form (exact and deterministic); SI units in every column name.
+// Time-series numbers with 12 significant digits (printf "%.12g") by default, or in shortest
+// round-trip form; event numbers always round trip. Deterministic; SI units in every column name.
 #pragma once
 
 #include <fmt/format.h>
@@ -12,21 +13,38 @@
 
 namespace jumpsim {
 
+// How timeseries.csv writes its numbers.
+enum class NumberFormat {
+  digits12,    // write_number_g12: 12 significant digits, correctly rounded (the default)
+  round_trip,  // write_number: shortest round trip, reads back as the same double (--round-trip)
+};
+
 std::string timeseries_header();
-// Appends one row (with its '\n') to `out`: at most kMaxTimeseriesRowChars bytes.
-void append_timeseries_row(fmt::memory_buffer& out, const Sample& s);
+// Appends one row (with its '\n') to `out`: at most kMaxTimeseriesRowChars bytes. No allocation
+// once `out` has room for it.
+void append_timeseries_row(fmt::memory_buffer& out, const Sample& s,
+                           NumberFormat format = NumberFormat::digits12);
 
 std::string events_header();
 std::string events_csv(const std::vector<Event>& events);
 
-// The number format of every CSV file jumpsim writes, byte for byte what fmt's "{}" prints for a
-// double (the shortest decimal that reads back as the same double: dragonbox; fixed notation for
-// decimal exponents in [-4, 16), else d.ddde±XX), except that 0 and −0 print as "0" and every NaN
-// as "nan" ("inf", "-inf" as fmt). Needs kNumberScratchChars bytes of room at `p` (it stores
-// fixed-size blocks), returns the end of the number: at most kMaxNumberChars bytes after `p`.
+// The shortest round-trip format (events.csv; timeseries.csv with --round-trip), byte for byte what
+// fmt's "{}" prints for a double (the shortest decimal that reads back as the same double:
+// dragonbox; fixed notation for decimal exponents in [-4, 16), else d.ddde±XX), except that 0 and
+// −0 print as "0" and every NaN as "nan" ("inf", "-inf" as fmt). Needs kNumberScratchChars bytes of
+// room at `p` (it stores fixed-size blocks), returns the end of the number: at most kMaxNumberChars
+// bytes after `p`.
 inline constexpr std::size_t kMaxNumberChars = 24;  // -1.2345678901234567e-308
 inline constexpr std::size_t kNumberScratchChars = 40;
 char* write_number(char* p, double v) noexcept;
+
+// The default time-series format: byte for byte what printf("%.12g") prints (12 significant
+// digits of the exact binary value, rounded half to even; fixed notation for decimal exponents in
+// [-4, 12), else d.ddde±XX; trailing zeros and a trailing point dropped), except that 0 and −0
+// print as "0" and every NaN as "nan" ("inf", "-inf" as printf). A double multiply decides the
+// digits; the few values within 0.001 units of the 12th digit of a tie (and subnormals) are
+// decided exactly (glibc's printf). Same room and bounds as write_number.
+char* write_number_g12(char* p, double v) noexcept;
 
 inline constexpr std::size_t kMaxTimeseriesRowChars = 1024;
 

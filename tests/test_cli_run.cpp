@@ -1,11 +1,16 @@
 // `jumpsim run` end to end through the real binary: outputs, --set, determinism.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "test_helpers.hpp"
 
@@ -83,6 +88,69 @@ TEST(CliRun, ByteIdenticalOutputsForTheSameInput) {
   ASSERT_EQ(run_cli("run configs/paper.yaml -q --out " + b.string(), b.string() + ".log"), 0);
   for (const char* f : {"timeseries.csv", "events.csv", "summary.json"})
     EXPECT_EQ(slurp(a / f), slurp(b / f)) << f;
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+// The lines of a CSV file, each split at the commas.
+std::vector<std::vector<std::string>> csv_cells(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    std::vector<std::string> cells;
+    std::istringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+TEST(CliRun, RoundTripFlagWritesExactNumbersAndTheDefaultAgreesToTwelveDigits) {
+  const fs::path a = temp_dir("g12"), b = temp_dir("rt");
+  ASSERT_EQ(run_cli("run configs/paper.yaml -q --out " + a.string(), a.string() + ".log"), 0)
+      << slurp(a.string() + ".log");
+  ASSERT_EQ(
+      run_cli("run configs/paper.yaml -q --round-trip --out " + b.string(), b.string() + ".log"), 0)
+      << slurp(b.string() + ".log");
+  const auto g12 = csv_cells(slurp(a / "timeseries.csv"));
+  const auto rt = csv_cells(slurp(b / "timeseries.csv"));
+  ASSERT_EQ(g12.size(), rt.size());
+  ASSERT_GT(rt.size(), 1800u);
+  EXPECT_EQ(g12[0], rt[0]);  // the header
+  ASSERT_EQ(rt[0].size(), 37u);
+  std::size_t shorter = 0;
+  for (std::size_t r = 1; r < rt.size(); ++r) {
+    ASSERT_EQ(g12[r].size(), rt[0].size()) << "row " << r;
+    ASSERT_EQ(rt[r].size(), rt[0].size()) << "row " << r;
+    for (std::size_t c = 0; c < rt[r].size(); ++c) {
+      const std::string &x = g12[r][c], &y = rt[r][c];
+      if (c == 1) {  // phase
+        EXPECT_EQ(x, y);
+        continue;
+      }
+      char* end = nullptr;
+      const double exact = std::strtod(y.c_str(), &end);
+      ASSERT_EQ(*end, '\0') << y;
+      const double rounded = std::strtod(x.c_str(), &end);
+      ASSERT_EQ(*end, '\0') << x;
+      // --round-trip: shortest round trip (fmt's "{}"); zeros as "0".
+      ASSERT_EQ(y, exact == 0.0 ? std::string("0") : fmt::format("{}", exact))
+          << rt[0][c] << " row " << r;
+      // Default: printf("%.12g") of the same double, so within 5e-12 relative (zeros exact).
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.12g", exact);
+      ASSERT_EQ(x, exact == 0.0 ? std::string("0") : std::string(buf)) << rt[0][c] << " row " << r;
+      if (exact == 0.0)
+        ASSERT_EQ(rounded, 0.0);
+      else
+        ASSERT_LE(std::abs(rounded - exact), 1e-11 * std::abs(exact)) << x << " vs " << y;
+      shorter += x.size() < y.size();
+    }
+  }
+  EXPECT_GT(shorter, rt.size());  // most rows have numbers with more than 12 digits
+  EXPECT_LT(slurp(a / "timeseries.csv").size(), slurp(b / "timeseries.csv").size());
+  // events.csv (always shortest round trip) does not depend on the flag.
+  EXPECT_EQ(slurp(a / "events.csv"), slurp(b / "events.csv"));
   fs::remove_all(a);
   fs::remove_all(b);
 }

@@ -1,5 +1,6 @@
-// The CSV number writer (write_number) and the time-series / event rows built on it: byte for byte
-// fmt's "{}" (shortest round trip), every number reads back as the same double.
+// The CSV number writers and the time-series / event rows built on them: write_number byte for
+// byte fmt's "{}" (shortest round trip), every number reads back as the same double;
+// write_number_g12 (the default time series) byte for byte printf("%.12g").
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -7,6 +8,7 @@
 #include <cfloat>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <random>
@@ -122,6 +124,125 @@ TEST(CsvNumber, RandomShortDecimalsMatchFmt) {
   }
 }
 
+// ---- 12 significant digits: printf("%.12g") ----
+
+std::string written_g12(double v) {
+  char buf[kNumberScratchChars];
+  char* end = write_number_g12(buf, v);
+  EXPECT_LE(static_cast<std::size_t>(end - buf), kMaxNumberChars) << fmt::format("{}", v);
+  return std::string(buf, end);
+}
+
+// What the default time series must print: glibc's "%.12g", with 0 for −0 and "nan" for every NaN.
+std::string reference_g12(double v) {
+  if (v == 0.0) return "0";
+  if (std::isnan(v)) return "nan";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.12g", v);
+  return buf;
+}
+
+::testing::AssertionResult same_as_printf(double v) {
+  const std::string s = written_g12(v), r = reference_g12(v);
+  if (s == r) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << fmt::format("{} ({:a}): wrote {}, printf {}", v, v, s, r);
+}
+
+TEST(CsvNumber12, ZerosNonFiniteAndTypicalValues) {
+  EXPECT_EQ(written_g12(0.0), "0");
+  EXPECT_EQ(written_g12(-0.0), "0");
+  EXPECT_EQ(written_g12(std::numeric_limits<double>::quiet_NaN()), "nan");
+  EXPECT_EQ(written_g12(-std::numeric_limits<double>::quiet_NaN()), "nan");
+  EXPECT_EQ(written_g12(std::numeric_limits<double>::infinity()), "inf");
+  EXPECT_EQ(written_g12(-std::numeric_limits<double>::infinity()), "-inf");
+  EXPECT_EQ(written_g12(0.001), "0.001");
+  EXPECT_EQ(written_g12(-12), "-12");
+  EXPECT_EQ(written_g12(735.75), "735.75");
+  EXPECT_EQ(written_g12(3.141592653589793), "3.14159265359");
+  EXPECT_EQ(written_g12(0.1 + 0.2), "0.3");
+  EXPECT_EQ(written_g12(1e-5), "1e-05");
+  EXPECT_EQ(written_g12(1.5e-5), "1.5e-05");
+  EXPECT_EQ(written_g12(0.0001), "0.0001");
+  EXPECT_EQ(written_g12(1e11), "100000000000");
+  EXPECT_EQ(written_g12(1e12), "1e+12");
+  EXPECT_EQ(written_g12(999999999999.5), "1e+12");
+  EXPECT_EQ(written_g12(-8.574647791572317e-17), "-8.57464779157e-17");
+  EXPECT_EQ(written_g12(1e100), "1e+100");
+  EXPECT_EQ(written_g12(DBL_MAX), "1.79769313486e+308");
+  EXPECT_EQ(written_g12(-DBL_MIN), "-2.22507385851e-308");
+  EXPECT_EQ(written_g12(5e-324), "4.94065645841e-324");
+}
+
+TEST(CsvNumber12, DecimalTiesRoundLikePrintf) {
+  // Exact ties (dyadic values with 13 significant digits ending in 5): half to even.
+  EXPECT_EQ(written_g12(1234567890125.0), "1.23456789012e+12");
+  EXPECT_EQ(written_g12(1234567890135.0), "1.23456789014e+12");
+  EXPECT_EQ(written_g12(821.0 / 8192), "0.100219726562");  // 0.1002197265625
+  EXPECT_EQ(written_g12(823.0 / 8192), "0.100463867188");  // 0.1004638671875
+  std::mt19937_64 rng(12);
+  for (int e = -60; e <= 60; ++e)
+    for (int i = 0; i < 200; ++i) {
+      // Every odd multiple of 2^e with at most 53 bits: a tie whenever it has 13 digits.
+      const double v = std::ldexp(static_cast<double>(rng() >> 11 | 1), e);
+      ASSERT_TRUE(same_as_printf(v));
+    }
+  // Decimal ties k · 10^e (k of 13 digits ending in 5) are not doubles: the nearest double and
+  // its neighbours lie just above or below the tie and round the way printf rounds them.
+  for (int i = 0; i < 50000; ++i) {
+    const std::uint64_t k = (1000000000000ull + rng() % 9000000000000ull) / 10 * 10 + 5;
+    const int e = static_cast<int>(rng() % 640) - 330;
+    const double v = std::strtod(fmt::format("{}e{}", k, e).c_str(), nullptr);
+    if (v == 0.0 || !std::isfinite(v)) continue;
+    ASSERT_TRUE(same_as_printf(v));
+    ASSERT_TRUE(same_as_printf(-std::nextafter(v, 0.0)));
+    ASSERT_TRUE(same_as_printf(std::nextafter(v, HUGE_VAL)));
+  }
+}
+
+TEST(CsvNumber12, IntegersPowersOfTenAndExtremes) {
+  for (int e = -330; e <= 310; ++e)
+    for (double m : {1.0, 9.0, 9.5, 1.5, 9.999999999995, 9.9999999999949996, 1.0000000000000002}) {
+      const double v = m * std::pow(10.0, e);
+      if (!std::isfinite(v) || v == 0.0) continue;
+      ASSERT_TRUE(same_as_printf(v));
+      ASSERT_TRUE(same_as_printf(std::nextafter(v, 0.0)));
+      ASSERT_TRUE(same_as_printf(std::nextafter(v, HUGE_VAL)));
+      ASSERT_TRUE(same_as_printf(-v));
+    }
+  for (double v : {1e-5, 1e-4, 1e11, 1e12, DBL_MAX, DBL_MIN, DBL_EPSILON,
+                   std::numeric_limits<double>::denorm_min(), std::nextafter(DBL_MIN, 0.0)})
+    for (double w : {v, std::nextafter(v, 0.0), std::nextafter(v, HUGE_VAL)}) {
+      ASSERT_TRUE(same_as_printf(w));
+      ASSERT_TRUE(same_as_printf(-w));
+    }
+  for (std::int64_t i = -200000; i <= 200000; ++i)
+    ASSERT_TRUE(same_as_printf(static_cast<double>(i)));
+  for (std::uint64_t p = 1; p < (1ull << 63) / 10; p *= 10)
+    for (std::uint64_t d : {p - 1, p, p + 1, 2 * p, 5 * p, 10 * p - 1})
+      ASSERT_TRUE(same_as_printf(static_cast<double>(d)));
+  std::mt19937_64 rng(13);
+  for (int i = 0; i < 20000; ++i) {  // subnormals
+    const double v = std::bit_cast<double>(rng() >> 12);
+    ASSERT_TRUE(same_as_printf(v));
+  }
+}
+
+TEST(CsvNumber12, RandomBitPatternsMatchPrintf) {
+  std::mt19937_64 rng(20240612);
+  for (int i = 0; i < 1000000; ++i) ASSERT_TRUE(same_as_printf(std::bit_cast<double>(rng())));
+}
+
+TEST(CsvNumber12, SimulationRangeMatchesPrintf) {
+  // |v| in 1e-9 … 1e5, log-uniform, both signs, plus the t column (k / 1000).
+  std::mt19937_64 rng(14);
+  std::uniform_real_distribution<double> lg(-9, 5);
+  for (int i = 0; i < 1000000; ++i) {
+    const double v = std::pow(10.0, lg(rng));
+    ASSERT_TRUE(same_as_printf(i % 2 ? v : -v));
+  }
+  for (int k = 0; k <= 100000; ++k) ASSERT_TRUE(same_as_printf(k / 1000.0));
+}
+
 // A sample whose every field is a different, awkward number.
 Sample awkward_sample(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(-1, 1);
@@ -169,7 +290,7 @@ TEST(CsvTimeseries, EveryFieldUnderItsHeaderReadsBackExactly) {
   for (int k = 0; k < 2000; ++k) {
     const Sample s = awkward_sample(rng);
     fmt::memory_buffer buf;
-    append_timeseries_row(buf, s);
+    append_timeseries_row(buf, s, NumberFormat::round_trip);
     const std::string row(buf.data(), buf.size());
     ASSERT_EQ(row.back(), '\n');
     const std::vector<std::string> cells = split(row.substr(0, row.size() - 1));
@@ -189,6 +310,32 @@ TEST(CsvTimeseries, EveryFieldUnderItsHeaderReadsBackExactly) {
       }
       EXPECT_EQ(cells[i], reference(values[i])) << names[i];
       EXPECT_EQ(std::strtod(cells[i].c_str(), nullptr), values[i]) << names[i];
+    }
+  }
+}
+
+TEST(CsvTimeseries, DefaultRowsHaveTwelveDigitsAndRoundTripRowsOnRequest) {
+  std::mt19937_64 rng(4);
+  for (int k = 0; k < 2000; ++k) {
+    const Sample s = awkward_sample(rng);
+    fmt::memory_buffer g12, rt, dflt;
+    append_timeseries_row(g12, s, NumberFormat::digits12);
+    append_timeseries_row(rt, s, NumberFormat::round_trip);
+    append_timeseries_row(dflt, s);
+    ASSERT_EQ(fmt::to_string(dflt), fmt::to_string(g12));
+    const std::vector<std::string> a = split(fmt::to_string(g12)), b = split(fmt::to_string(rt));
+    ASSERT_EQ(a.size(), 37u);
+    ASSERT_EQ(b.size(), 37u);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      std::string x = a[i], y = b[i];
+      if (i + 1 == a.size()) x.pop_back(), y.pop_back();  // the '\n'
+      if (i == 1) {
+        EXPECT_EQ(x, y);
+        continue;
+      }
+      const double v = std::strtod(y.c_str(), nullptr);
+      EXPECT_EQ(x, reference_g12(v)) << i;
+      EXPECT_EQ(y, reference(v)) << i;
     }
   }
 }
@@ -223,10 +370,12 @@ TEST(CsvTimeseries, TheLongestPossibleRowFits) {
                     &s.Gamma_c_act, &s.R_x,     &s.R_y,      &s.T,        &s.V,
                     &s.V_s,         &s.W,       &s.P_b,      &s.P_c,      &s.H_G})
     *f = -1.2345678901234567e-300;
-  fmt::memory_buffer buf;
-  append_timeseries_row(buf, s);
-  EXPECT_LE(buf.size(), kMaxTimeseriesRowChars);
-  EXPECT_EQ(split(std::string(buf.data(), buf.size() - 1)).size(), 37u);
+  for (NumberFormat f : {NumberFormat::round_trip, NumberFormat::digits12}) {
+    fmt::memory_buffer buf;
+    append_timeseries_row(buf, s, f);
+    EXPECT_LE(buf.size(), kMaxTimeseriesRowChars);
+    EXPECT_EQ(split(std::string(buf.data(), buf.size() - 1)).size(), 37u);
+  }
 }
 
 TEST(CsvEvents, RowsMatchTheFmtLayout) {
