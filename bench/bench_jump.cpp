@@ -87,13 +87,13 @@ void BM_jump(benchmark::State& st, Integrator integ, double rtol, bool with_sink
 
 JUMP(dopri5_default, Integrator::dopri5, 0.0, false);
 JUMP(dopri5_default_sink, Integrator::dopri5, 0.0, true);
-JUMP(dopri5_rtol1e - 10, Integrator::dopri5, 1e-10, false);
+JUMP(dopri5_rtol1e_10, Integrator::dopri5, 1e-10, false);
 JUMP(bulirsch_stoer_default, Integrator::bulirsch_stoer, 0.0, false);
-JUMP(bulirsch_stoer_rtol1e - 10, Integrator::bulirsch_stoer, 1e-10, false);
+JUMP(bulirsch_stoer_rtol1e_10, Integrator::bulirsch_stoer, 1e-10, false);
 // rosenbrock4's recommended tolerance is 1e-7 (data/work_precision.csv): "default" means that.
 JUMP(rosenbrock4_default, Integrator::rosenbrock4, 1e-7, false);
 JUMP(rosenbrock4_eigen_default, Integrator::rosenbrock4_eigen, 1e-7, false);
 JUMP(rosenbrock4_eigen_default_sink, Integrator::rosenbrock4_eigen, 1e-7, true);
-JUMP(rosenbrock4_eigen_rtol1e - 10, Integrator::rosenbrock4_eigen, 1e-10, false);
+JUMP(rosenbrock4_eigen_rtol1e_10, Integrator::rosenbrock4_eigen, 1e-10, false);
 
 }  // namespace
