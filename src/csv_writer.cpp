@@ -1,5 +1,6 @@
 #include "csv_writer.hpp"
 
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -160,6 +161,7 @@ char* write_non_finite(char* p, double v) noexcept {
 }
 
 constexpr std::uint64_t kExponentBits = 0x7ff0000000000000ull;
+constexpr std::uint64_t kSignBit = 0x8000000000000000ull;
 
 // Shortest round trip: dragonbox's digits (at most 17), scaled to exactly 17 digits and kept in
 // registers: the leading digit and 16 more in two words.
@@ -183,22 +185,62 @@ constexpr std::uint64_t kExponentBits = 0x7ff0000000000000ull;
 
 // ---- 12 significant digits, correctly rounded (printf "%.12g") ----
 
-// 10^(16 a) for a = -19 … 19 (the compiler rounds each literal correctly), and 10^b for b < 16
-// (exact).
-constexpr double kPow10Step16[] = {1e-304, 1e-288, 1e-272, 1e-256, 1e-240, 1e-224, 1e-208, 1e-192,
-                                   1e-176, 1e-160, 1e-144, 1e-128, 1e-112, 1e-96,  1e-80,  1e-64,
-                                   1e-48,  1e-32,  1e-16,  1e0,    1e16,   1e32,   1e48,   1e64,
-                                   1e80,   1e96,   1e112,  1e128,  1e144,  1e160,  1e176,  1e192,
-                                   1e208,  1e224,  1e240,  1e256,  1e272,  1e288,  1e304};
-constexpr double kPow10Below16[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
-                                    1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
-
-// a · 10^k for -298 <= k <= 319, with a relative error below 3 · 2^-53 (one rounded table entry,
-// 10^(16 a) exact for a = 0 and 1, and two rounded products; the intermediate a · 10^(16 a) stays
-// a normal double for every normal a the callers pass).
-inline double scale10(double a, int k) noexcept {
-  return a * kPow10Step16[(k >> 4) + 19] * kPow10Below16[k & 15];
-}
+// 10^k for kPow10DoubleMin <= k <= 308, each literal rounded correctly by the compiler: one
+// multiply scales by any of them with a relative error below 2 · 2^-53.
+constexpr int kPow10DoubleMin = -297;
+constexpr double kPow10Double[] = {
+    1e-297, 1e-296, 1e-295, 1e-294, 1e-293, 1e-292, 1e-291, 1e-290, 1e-289, 1e-288, 1e-287, 1e-286,
+    1e-285, 1e-284, 1e-283, 1e-282, 1e-281, 1e-280, 1e-279, 1e-278, 1e-277, 1e-276, 1e-275, 1e-274,
+    1e-273, 1e-272, 1e-271, 1e-270, 1e-269, 1e-268, 1e-267, 1e-266, 1e-265, 1e-264, 1e-263, 1e-262,
+    1e-261, 1e-260, 1e-259, 1e-258, 1e-257, 1e-256, 1e-255, 1e-254, 1e-253, 1e-252, 1e-251, 1e-250,
+    1e-249, 1e-248, 1e-247, 1e-246, 1e-245, 1e-244, 1e-243, 1e-242, 1e-241, 1e-240, 1e-239, 1e-238,
+    1e-237, 1e-236, 1e-235, 1e-234, 1e-233, 1e-232, 1e-231, 1e-230, 1e-229, 1e-228, 1e-227, 1e-226,
+    1e-225, 1e-224, 1e-223, 1e-222, 1e-221, 1e-220, 1e-219, 1e-218, 1e-217, 1e-216, 1e-215, 1e-214,
+    1e-213, 1e-212, 1e-211, 1e-210, 1e-209, 1e-208, 1e-207, 1e-206, 1e-205, 1e-204, 1e-203, 1e-202,
+    1e-201, 1e-200, 1e-199, 1e-198, 1e-197, 1e-196, 1e-195, 1e-194, 1e-193, 1e-192, 1e-191, 1e-190,
+    1e-189, 1e-188, 1e-187, 1e-186, 1e-185, 1e-184, 1e-183, 1e-182, 1e-181, 1e-180, 1e-179, 1e-178,
+    1e-177, 1e-176, 1e-175, 1e-174, 1e-173, 1e-172, 1e-171, 1e-170, 1e-169, 1e-168, 1e-167, 1e-166,
+    1e-165, 1e-164, 1e-163, 1e-162, 1e-161, 1e-160, 1e-159, 1e-158, 1e-157, 1e-156, 1e-155, 1e-154,
+    1e-153, 1e-152, 1e-151, 1e-150, 1e-149, 1e-148, 1e-147, 1e-146, 1e-145, 1e-144, 1e-143, 1e-142,
+    1e-141, 1e-140, 1e-139, 1e-138, 1e-137, 1e-136, 1e-135, 1e-134, 1e-133, 1e-132, 1e-131, 1e-130,
+    1e-129, 1e-128, 1e-127, 1e-126, 1e-125, 1e-124, 1e-123, 1e-122, 1e-121, 1e-120, 1e-119, 1e-118,
+    1e-117, 1e-116, 1e-115, 1e-114, 1e-113, 1e-112, 1e-111, 1e-110, 1e-109, 1e-108, 1e-107, 1e-106,
+    1e-105, 1e-104, 1e-103, 1e-102, 1e-101, 1e-100, 1e-99,  1e-98,  1e-97,  1e-96,  1e-95,  1e-94,
+    1e-93,  1e-92,  1e-91,  1e-90,  1e-89,  1e-88,  1e-87,  1e-86,  1e-85,  1e-84,  1e-83,  1e-82,
+    1e-81,  1e-80,  1e-79,  1e-78,  1e-77,  1e-76,  1e-75,  1e-74,  1e-73,  1e-72,  1e-71,  1e-70,
+    1e-69,  1e-68,  1e-67,  1e-66,  1e-65,  1e-64,  1e-63,  1e-62,  1e-61,  1e-60,  1e-59,  1e-58,
+    1e-57,  1e-56,  1e-55,  1e-54,  1e-53,  1e-52,  1e-51,  1e-50,  1e-49,  1e-48,  1e-47,  1e-46,
+    1e-45,  1e-44,  1e-43,  1e-42,  1e-41,  1e-40,  1e-39,  1e-38,  1e-37,  1e-36,  1e-35,  1e-34,
+    1e-33,  1e-32,  1e-31,  1e-30,  1e-29,  1e-28,  1e-27,  1e-26,  1e-25,  1e-24,  1e-23,  1e-22,
+    1e-21,  1e-20,  1e-19,  1e-18,  1e-17,  1e-16,  1e-15,  1e-14,  1e-13,  1e-12,  1e-11,  1e-10,
+    1e-9,   1e-8,   1e-7,   1e-6,   1e-5,   1e-4,   1e-3,   1e-2,   1e-1,   1e0,    1e1,    1e2,
+    1e3,    1e4,    1e5,    1e6,    1e7,    1e8,    1e9,    1e10,   1e11,   1e12,   1e13,   1e14,
+    1e15,   1e16,   1e17,   1e18,   1e19,   1e20,   1e21,   1e22,   1e23,   1e24,   1e25,   1e26,
+    1e27,   1e28,   1e29,   1e30,   1e31,   1e32,   1e33,   1e34,   1e35,   1e36,   1e37,   1e38,
+    1e39,   1e40,   1e41,   1e42,   1e43,   1e44,   1e45,   1e46,   1e47,   1e48,   1e49,   1e50,
+    1e51,   1e52,   1e53,   1e54,   1e55,   1e56,   1e57,   1e58,   1e59,   1e60,   1e61,   1e62,
+    1e63,   1e64,   1e65,   1e66,   1e67,   1e68,   1e69,   1e70,   1e71,   1e72,   1e73,   1e74,
+    1e75,   1e76,   1e77,   1e78,   1e79,   1e80,   1e81,   1e82,   1e83,   1e84,   1e85,   1e86,
+    1e87,   1e88,   1e89,   1e90,   1e91,   1e92,   1e93,   1e94,   1e95,   1e96,   1e97,   1e98,
+    1e99,   1e100,  1e101,  1e102,  1e103,  1e104,  1e105,  1e106,  1e107,  1e108,  1e109,  1e110,
+    1e111,  1e112,  1e113,  1e114,  1e115,  1e116,  1e117,  1e118,  1e119,  1e120,  1e121,  1e122,
+    1e123,  1e124,  1e125,  1e126,  1e127,  1e128,  1e129,  1e130,  1e131,  1e132,  1e133,  1e134,
+    1e135,  1e136,  1e137,  1e138,  1e139,  1e140,  1e141,  1e142,  1e143,  1e144,  1e145,  1e146,
+    1e147,  1e148,  1e149,  1e150,  1e151,  1e152,  1e153,  1e154,  1e155,  1e156,  1e157,  1e158,
+    1e159,  1e160,  1e161,  1e162,  1e163,  1e164,  1e165,  1e166,  1e167,  1e168,  1e169,  1e170,
+    1e171,  1e172,  1e173,  1e174,  1e175,  1e176,  1e177,  1e178,  1e179,  1e180,  1e181,  1e182,
+    1e183,  1e184,  1e185,  1e186,  1e187,  1e188,  1e189,  1e190,  1e191,  1e192,  1e193,  1e194,
+    1e195,  1e196,  1e197,  1e198,  1e199,  1e200,  1e201,  1e202,  1e203,  1e204,  1e205,  1e206,
+    1e207,  1e208,  1e209,  1e210,  1e211,  1e212,  1e213,  1e214,  1e215,  1e216,  1e217,  1e218,
+    1e219,  1e220,  1e221,  1e222,  1e223,  1e224,  1e225,  1e226,  1e227,  1e228,  1e229,  1e230,
+    1e231,  1e232,  1e233,  1e234,  1e235,  1e236,  1e237,  1e238,  1e239,  1e240,  1e241,  1e242,
+    1e243,  1e244,  1e245,  1e246,  1e247,  1e248,  1e249,  1e250,  1e251,  1e252,  1e253,  1e254,
+    1e255,  1e256,  1e257,  1e258,  1e259,  1e260,  1e261,  1e262,  1e263,  1e264,  1e265,  1e266,
+    1e267,  1e268,  1e269,  1e270,  1e271,  1e272,  1e273,  1e274,  1e275,  1e276,  1e277,  1e278,
+    1e279,  1e280,  1e281,  1e282,  1e283,  1e284,  1e285,  1e286,  1e287,  1e288,  1e289,  1e290,
+    1e291,  1e292,  1e293,  1e294,  1e295,  1e296,  1e297,  1e298,  1e299,  1e300,  1e301,  1e302,
+    1e303,  1e304,  1e305,  1e306,  1e307,  1e308};
+static_assert(sizeof(kPow10Double) / sizeof(kPow10Double[0]) == 308 - kPow10DoubleMin + 1);
 
 // floor(e · log10(2)) for |e| <= 2620 (dragonbox's constant).
 constexpr int floor_log10_pow2(int e) noexcept { return (e * 315653) >> 20; }
@@ -227,51 +269,102 @@ struct Digits12 {
   return {m, negative ? -x : x};
 }
 
-// The fast path: one scaling by a power of ten in doubles (relative error ε < 3.4e-16, so the
-// scaled value r < 10^12 is within 3.4e-4 of the exact a · 10^k), rounded to the nearest integer
-// q. When |r - q| <= 0.499 the exact value is within 0.4994 of q: q is its nearest integer, and no
-// tie; otherwise (r near a half-integer, about 0.2 % of values) the exact path decides.
-[[gnu::always_inline]] inline Digits12 digits12(double a) noexcept {
-  const auto biased = static_cast<int>(std::bit_cast<std::uint64_t>(a) >> 52);
-  if (biased == 0) [[unlikely]]
-    return digits12_exact(a);  // subnormal
-  // 10^x0 <= a < 2 · 10^(x0 + 1): the scaled value lies in [10^11, 2 · 10^12).
-  int x = floor_log10_pow2(biased - 1023);
-  double r = scale10(a, 11 - x);
-  if (r >= 1e12) {
-    ++x;
-    r = scale10(a, 11 - x);
-  }
-  constexpr double kRound = 0x1p52;  // adding and subtracting it rounds 0 <= r < 2^52 to even
-  const double q = (r + kRound) - kRound;
-  if (!(std::fabs(r - q) <= 0.499)) [[unlikely]]
-    return digits12_exact(a);
-  auto m = static_cast<std::uint64_t>(q);
-  if (m == 1000000000000ull) {  // 999999999999.6 -> 10^12 = 1.00000000000 · 10^(x+1)
+// The fast path: one multiply by a correctly rounded power of ten (relative error below
+// 2 · 2^-53 = 2.3e-16, so the scaled value r < 1.0000000000003 · 10^12 is within 2.3e-4 of the
+// exact X = a · 10^k), rounded to 10 bits after the point: F = round(1024 r), within 0.74 of
+// 1024 X. Unless F's fraction is exactly 512/1024, 1024 X lies on the same side of the half as F,
+// and rounding F to the nearest multiple of 1024 rounds X correctly; at 512 (X near a tie, one
+// value in 1024, returned as m = 0) the exact path decides. a_bits: the bits of a > 0, biased: its
+// biased exponent, 37 <= biased <= 2046 (the caller sends smaller ones to the exact path), which
+// keeps the table indices in range.
+[[gnu::always_inline]] inline Digits12 digits12_normal(double a, std::uint64_t a_bits,
+                                                       int biased) noexcept {
+  // 10^x0 <= a < 2 · 10^(x0 + 1), and x = floor(log10(a)) is x0 or x0 + 1: one comparison with
+  // the (rounded) 10^(x0 + 1), as integers (positive doubles order as their bits). Where the
+  // rounded power misplaces a, a is within 1.2e-16 of it and r within 1.2e-4 of 10^11 or 10^12,
+  // which the rounding below takes care of.
+  const double* const p10 = kPow10Double - kPow10DoubleMin;  // p10[k] = 10^k
+  int x = floor_log10_pow2(biased - 1023);                   // x0: -297 <= x0 <= 307
+  x += a_bits >= std::bit_cast<std::uint64_t>(p10[x + 1]) ? 1 : 0;
+  const double r = a * p10[11 - x];  // [10^11, 10^12], give or take the rounding
+  // 2^42 <= r + 2^42 < 2^43: its mantissa bits hold round(1024 r).
+  constexpr double kFixed = 0x1p42;
+  const std::uint64_t f =
+      std::bit_cast<std::uint64_t>(r + kFixed) - std::bit_cast<std::uint64_t>(kFixed);
+  if ((f & 1023) == 512) [[unlikely]]
+    return {0, 0};  // the caller takes the exact path
+  auto m = (f + 512) >> 10;
+  if (m == 1000000000000ull) [[unlikely]] {  // 999999999999.6 -> 10^12 = 1.00000000000 · 10^(x+1)
     m = 100000000000ull;
     ++x;
   }
   return {m, x};
 }
 
-[[gnu::noinline]] char* write_nonzero_g12(char* p, double v) noexcept {
+// The 3 decimal digits of each v < 1000 as the bytes (values 0..9) of a little-endian word, first
+// digit in the lowest byte: 4 KB, four loads per 12-digit number.
+constexpr auto kDigitValues3 = [] {
+  std::array<std::uint32_t, 1000> t{};
+  for (std::uint32_t v = 0; v < 1000; ++v) t[v] = v / 100 | (v / 10 % 10) << 8 | (v % 10) << 16;
+  return t;
+}();
+
+// The leading digit and the 11 after it (trailing zeros dropped) of d.m, laid out with the
+// exponent d.x.
+[[gnu::always_inline]] inline char* put_digits12(char* p, Digits12 d) noexcept {
+  // m = g0 · 10^9 + g1 · 10^6 + g2 · 10^3 + g3 (100 <= g0, the others < 1000): the leading digit
+  // and the 11 after it (then five zeros) from four table entries. Three independent divisions
+  // (short dependency chains), then one multiply-subtract each.
+  const std::uint64_t q9 = d.m / 1000000000, q6 = d.m / 1000000, q3 = d.m / 1000;
+  const auto g0 = static_cast<std::uint32_t>(q9);
+  const auto g1 = static_cast<std::uint32_t>(q6 - q9 * 1000);
+  const auto g2 = static_cast<std::uint32_t>(q3 - q6 * 1000);
+  const auto g3 = static_cast<std::uint32_t>(d.m - q3 * 1000);
+  const std::uint64_t t0 = kDigitValues3[g0];
+  const std::uint64_t lo =
+      (t0 >> 8) | std::uint64_t{kDigitValues3[g1]} << 16 | std::uint64_t{kDigitValues3[g2]} << 40;
+  const std::uint64_t hi = kDigitValues3[g3];
+  // n = 1 + the position of the last nonzero digit (printf drops trailing zeros).
+  const int n = hi != 0   ? 10 + (63 - __builtin_clzll(hi)) / 8
+                : lo != 0 ? 2 + (63 - __builtin_clzll(lo)) / 8
+                          : 1;
+  const Digits16 tail{lo + kAsciiZeros, hi + kAsciiZeros};
+  return layout<12>(p, static_cast<char>('0' + (t0 & 0xff)), tail, n, d.x);
+}
+
+// a > 0 near a tie, where the exact path decides the digits (a tail call: the fast path needs no
+// stack frame).
+[[gnu::noinline, gnu::cold]] char* write_g12_exact(char* p, double a) noexcept {
+  return put_digits12(p, digits12_exact(a));
+}
+
+// NaN, ±inf, and |v| < 2^-986 (subnormals included), whose digits the exact path decides.
+[[gnu::noinline, gnu::cold]] char* write_g12_outside_fast_range(char* p, double v) noexcept {
+  if (!std::isfinite(v)) return write_non_finite(p, v);
+  *p = '-';
+  p += std::signbit(v) ? 1 : 0;
+  return write_g12_exact(p, std::fabs(v));
+}
+
+[[gnu::always_inline]] inline char* write_nonzero_g12_inline(char* p, double v) noexcept {
   const auto bits = std::bit_cast<std::uint64_t>(v);
-  if ((bits & kExponentBits) == kExponentBits) [[unlikely]]
-    return write_non_finite(p, v);
+  // One unsigned comparison for the exponents the fast path takes: biased 37 … 2046.
+  const std::uint64_t a_bits = bits & ~kSignBit;
+  const std::uint64_t biased = a_bits >> 52;
+  if (biased - 37 > 2046 - 37) [[unlikely]]
+    return write_g12_outside_fast_range(p, v);
   *p = '-';
   p += bits >> 63;
-  const Digits12 d = digits12(std::fabs(v));
-  // The 11 digits after the leading one, then five zeros: 16 digit values in two words.
-  const std::uint64_t lead = d.m / 100000000000ull;
-  const std::uint64_t rest = (d.m - lead * 100000000000ull) * 100000;  // < 10^16
-  const std::uint64_t mid = rest / 100000000;
-  const std::uint64_t lo = digit_values8(static_cast<std::uint32_t>(mid));
-  const std::uint64_t hi = digit_values8(static_cast<std::uint32_t>(rest - mid * 100000000));
-  // n = 1 + the position of the last nonzero digit of the tail (printf drops trailing zeros).
-  const std::uint64_t last_word = hi != 0 ? hi : lo;
-  const int last_base = hi != 0 ? 8 : 0;
-  const int n = last_word != 0 ? 2 + last_base + (63 - __builtin_clzll(last_word)) / 8 : 1;
-  return layout<12>(p, static_cast<char>('0' + lead), {lo + kAsciiZeros, hi + kAsciiZeros}, n, d.x);
+  const double a = std::fabs(v);
+  const Digits12 d = digits12_normal(a, a_bits, static_cast<int>(biased));
+  if (d.m == 0) [[unlikely]]
+    return write_g12_exact(p, a);
+  return put_digits12(p, d);
+}
+
+// The row writer's out-of-line copy (35 calls per row); write_number_g12 has its own.
+[[gnu::noinline]] char* write_nonzero_g12(char* p, double v) noexcept {
+  return write_nonzero_g12_inline(p, v);
 }
 
 // The two number formats as template arguments of the row writer (one branch per row, not per
@@ -376,7 +469,13 @@ void append_row(fmt::memory_buffer& out, const Sample& s) {
 }  // namespace
 
 char* write_number(char* p, double v) noexcept { return put<NumberFormat::round_trip>(p, v); }
-char* write_number_g12(char* p, double v) noexcept { return put<NumberFormat::digits12>(p, v); }
+char* write_number_g12(char* p, double v) noexcept {
+  if (v == 0.0) {
+    *p = '0';
+    return p + 1;
+  }
+  return write_nonzero_g12_inline(p, v);
+}
 
 std::string timeseries_header() {
   std::string h = "t_s,phase";

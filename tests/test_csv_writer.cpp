@@ -227,6 +227,40 @@ TEST(CsvNumber12, IntegersPowersOfTenAndExtremes) {
   }
 }
 
+TEST(CsvNumber12, NeighboursOfPowersOfTenAndOfNearTies) {
+  // The decimal exponent is decided by comparing with the rounded power of ten: every power from
+  // the smallest subnormal one up and the 16 doubles around it.
+  for (int e = -323; e <= 308; ++e) {
+    double v = std::strtod(fmt::format("1e{}", e).c_str(), nullptr);
+    for (int i = 0; i < 8; ++i) v = std::nextafter(v, 0.0);
+    for (int i = 0; i <= 16; ++i, v = std::nextafter(v, HUGE_VAL)) {
+      ASSERT_TRUE(same_as_printf(v));
+      ASSERT_TRUE(same_as_printf(-v));
+    }
+  }
+  // Where the exact fallback stops: the binades around 2^-986.
+  for (int e = -990; e <= -982; ++e)
+    for (double m : {1.0, 1.2345678901234567, 1.9999999999999998}) {
+      const double v = std::ldexp(m, e);
+      for (double w : {v, std::nextafter(v, 0.0), std::nextafter(v, HUGE_VAL)})
+        ASSERT_TRUE(same_as_printf(w));
+    }
+  // Up to 64 doubles either side of decimal ties k · 10^e (k of 13 digits ending in 5) in the
+  // simulation's range: the fast path keeps all but those within 1/1024 of a unit of the tie.
+  std::mt19937_64 rng(15);
+  for (int i = 0; i < 20000; ++i) {
+    const std::uint64_t k = (1000000000000ull + rng() % 9000000000000ull) / 10 * 10 + 5;
+    const int e = static_cast<int>(rng() % 24) - 24;
+    double v = std::strtod(fmt::format("{}e{}", k, e).c_str(), nullptr);
+    const int steps = static_cast<int>(rng() % 64) + 1;
+    double up = v, down = v;
+    for (int j = 0; j < steps; ++j)
+      up = std::nextafter(up, HUGE_VAL), down = std::nextafter(down, 0.0);
+    ASSERT_TRUE(same_as_printf(up));
+    ASSERT_TRUE(same_as_printf(-down));
+  }
+}
+
 TEST(CsvNumber12, RandomBitPatternsMatchPrintf) {
   std::mt19937_64 rng(20240612);
   for (int i = 0; i < 1000000; ++i) ASSERT_TRUE(same_as_printf(std::bit_cast<double>(rng())));
