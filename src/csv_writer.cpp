@@ -285,8 +285,13 @@ struct Digits12 {
   // which the rounding below takes care of.
   const double* const p10 = kPow10Double - kPow10DoubleMin;  // p10[k] = 10^k
   int x = floor_log10_pow2(biased - 1023);                   // x0: -297 <= x0 <= 307
-  x += a_bits >= std::bit_cast<std::uint64_t>(p10[x + 1]) ? 1 : 0;
-  const double r = a * p10[11 - x];  // [10^11, 10^12], give or take the rounding
+  // Both candidate powers are loaded while the comparison resolves (a short chain to r).
+  const bool up = a_bits >= std::bit_cast<std::uint64_t>(p10[x + 1]);
+  const auto p11 = std::bit_cast<std::uint64_t>(p10[11 - x]);
+  const auto p10b = std::bit_cast<std::uint64_t>(p10[10 - x]);
+  x += up ? 1 : 0;
+  // r in [10^11, 10^12], give or take the rounding.
+  const double r = a * std::bit_cast<double>(up ? p10b : p11);
   // 2^42 <= r + 2^42 < 2^43: its mantissa bits hold round(1024 r).
   constexpr double kFixed = 0x1p42;
   const std::uint64_t f =
