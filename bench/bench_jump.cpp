@@ -43,7 +43,8 @@ double rhs_ns() {
   return ns;
 }
 
-// rtol 0: the config's tolerance (configs/paper.yaml: rtol 1e-7, atol 1e-9); otherwise atol = rtol / 100.
+// rtol 0: the config's tolerance (configs/paper.yaml: rtol 1e-7, atol 1e-9); otherwise atol = rtol
+// / 100.
 void BM_jump(benchmark::State& st, Integrator integ, double rtol, bool with_sink) {
   Params p = paper();
   p.sim.integrator = integ;
