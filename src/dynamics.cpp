@@ -51,23 +51,11 @@ void constrained_dynamics_dalpha(const Model& m, const Posture& P, const Vec5& q
     const double dr1 = -dGamma_b[j] - dh1 + dfl[1] * h4 + fl[1] * dh4;
     const double dr2 = -dh2 + dfl[2] * h4 + fl[2] * dh4;
     const double db[3] = {dr0, dr1 + dr2, -dh3};
-    double rhs[3], da[3];
+    double rhs[3];  // ∂b − ∂A α̈
     for (int i = 0; i < 3; ++i)
       rhs[i] = db[i] - (dA[i][0] * a[0] + dA[i][1] * a[1] + dA[i][2] * a[2]);
-    for (int i = 0; i < 3; ++i)
-      da[i] = P.Ainv[i][0] * rhs[0] + P.Ainv[i][1] * rhs[1] + P.Ainv[i][2] * rhs[2];
-    Accel& o = d[j];
-    o.qdd << da[0], da[1], da[2], 0.0, 0.0;
-    o.Gamma_c = dr2 - (dDa[2][0] * a[0] + dDa[2][1] * a[1] + dDa[2][2] * a[2]) -
-                (P.Da3[0] * da[0] + P.Da3[1] * da[1] + P.Da3[2] * da[2]);
-    const double drow5 = dh4 - (dks[0] * a[0] + dks[1] * a[1] + dks[2] * a[2]) -
-                         (ks[0] * da[0] + ks[1] * da[1] + ks[2] * da[2]);
-    if (flight) {
-      o.qdd[4] = -drow5 / m.M;
-      o.R_y = 0.0;
-    } else {
-      o.R_y = drow5;
-    }
+    d[j] = solve_reduced(m, P, rhs, dr2 - (dDa[2][0] * a[0] + dDa[2][1] * a[1] + dDa[2][2] * a[2]),
+                         dh4 - (dks[0] * a[0] + dks[1] * a[1] + dks[2] * a[2]));
   };
   column(std::integral_constant<int, 0>{});
   column(std::integral_constant<int, 1>{});
@@ -76,7 +64,6 @@ void constrained_dynamics_dalpha(const Model& m, const Posture& P, const Vec5& q
 
 void constrained_dynamics_dalphadot(const Model& m, const Posture& P, const Vec5& qd,
                                     const double dGamma_b[3], Accel d[3]) {
-  const bool flight = P.contact == Contact::flight;
   const double v[3] = {qd[0], qd[1], qd[2]};
   const double ks[3] = {P.k1s, P.k2s, P.k3s}, kc[3] = {P.k1c, P.k2c, P.k3c};
   for (int j = 0; j < 3; ++j) {
@@ -91,19 +78,7 @@ void constrained_dynamics_dalphadot(const Model& m, const Posture& P, const Vec5
     const double dr1 = -dGamma_b[j] - dh1 + P.fl[1] * dh4;
     const double dr2 = -dh2 + P.fl[2] * dh4;
     const double db[3] = {dr0, dr1 + dr2, -dh3};
-    double da[3];
-    for (int i = 0; i < 3; ++i)
-      da[i] = P.Ainv[i][0] * db[0] + P.Ainv[i][1] * db[1] + P.Ainv[i][2] * db[2];
-    Accel& o = d[j];
-    o.qdd << da[0], da[1], da[2], 0.0, 0.0;
-    o.Gamma_c = dr2 - (P.Da3[0] * da[0] + P.Da3[1] * da[1] + P.Da3[2] * da[2]);
-    const double drow5 = dh4 - (ks[0] * da[0] + ks[1] * da[1] + ks[2] * da[2]);
-    if (flight) {
-      o.qdd[4] = -drow5 / m.M;
-      o.R_y = 0.0;
-    } else {
-      o.R_y = drow5;
-    }
+    d[j] = solve_reduced(m, P, db, dr2, dh4);  // A does not depend on α̇
   }
 }
 

@@ -115,6 +115,28 @@ inline Posture posture_of(const Model& m, Contact contact, const Trig& tr) {
   return P;
 }
 
+// The reduced 3×3 system solved from its right-hand side b: α̈ = A⁻¹ b, then Γc from row 3
+// (Da_3 α̈ = r3 − Γc) and row 5 (D_5α α̈ + h5 = R_y in support, = −M ÿ in flight), given r3 and h5.
+// Shared by the dynamics and by their derivatives (which pass ∂b, and ∂r3, ∂h5 less the terms
+// of ∂Da_3 and ∂D_5α acting on α̈).
+inline Accel solve_reduced(const Model& m, const Posture& P, const double b[3], double r3,
+                           double h5) {
+  double a[3];
+  for (int k = 0; k < 3; ++k)
+    a[k] = P.Ainv[k][0] * b[0] + P.Ainv[k][1] * b[1] + P.Ainv[k][2] * b[2];
+  Accel out;
+  out.qdd << a[0], a[1], a[2], 0.0, 0.0;
+  out.Gamma_c = r3 - (P.Da3[0] * a[0] + P.Da3[1] * a[1] + P.Da3[2] * a[2]);
+  const double row5 = h5 - (P.k1s * a[0] + P.k2s * a[1] + P.k3s * a[2]);
+  if (P.contact == Contact::support) {
+    out.R_y = row5;
+  } else {
+    out.qdd[4] = -row5 / m.M;
+    out.R_y = 0.0;
+  }
+  return out;
+}
+
 inline Accel constrained_dynamics(const Model& m, const Posture& P, const Vec5& qd,
                                   double Gamma_b) {
   // h = C[q̇²] + gE[sin q].
@@ -129,22 +151,7 @@ inline Accel constrained_dynamics(const Model& m, const Posture& P, const Vec5& 
   const double r1 = -Gamma_b - h1 + P.fl[1] * h4;
   const double r2 = -h2 + P.fl[2] * h4;
   const double b[3] = {r0, r1 + r2, -h3};
-  double a[3];
-  for (int k = 0; k < 3; ++k)
-    a[k] = P.Ainv[k][0] * b[0] + P.Ainv[k][1] * b[1] + P.Ainv[k][2] * b[2];
-
-  Accel out;
-  out.qdd << a[0], a[1], a[2], 0.0, 0.0;
-  // Row 3: Da_3 α̈ = r_3 − Γc.
-  out.Gamma_c = r2 - (P.Da3[0] * a[0] + P.Da3[1] * a[1] + P.Da3[2] * a[2]);
-  const double row5 = h4 - (P.k1s * a[0] + P.k2s * a[1] + P.k3s * a[2]);
-  if (P.contact == Contact::support) {
-    out.R_y = row5;  // row 5: D_5α α̈ + h5 = R_y
-  } else {
-    out.qdd[4] = -row5 / m.M;
-    out.R_y = 0.0;
-  }
-  return out;
+  return solve_reduced(m, P, b, r2, h4);
 }
 
 inline Accel constrained_dynamics(const Model& m, Contact contact, const Trig& tr, const Vec5& qd,

@@ -52,14 +52,11 @@ bool trig_near(const Trig& tr0, const double delta[3], Trig& tr) {
   return true;
 }
 
-Mat5 inertia_matrix(const Model& m, const Vec5& q) {
-  // cos(αi − αj) evaluated directly: this form is the reference the fast paths are tested against.
-  const double a1 = q[0], a2 = q[1], a3 = q[2];
-  const double d12 = m.K2 * m.l1 * std::cos(a1 - a2);
-  const double d13 = m.K3 * m.l1 * std::cos(a1 - a3);
-  const double d23 = m.K3 * m.l2 * std::cos(a2 - a3);
-  const double c1 = std::cos(a1), c2 = std::cos(a2), c3 = std::cos(a3);
-  const double s1 = std::sin(a1), s2 = std::sin(a2), s3 = std::sin(a3);
+namespace {
+
+// D(α) from its off-diagonal α entries Ki lj cos(αi − αj) and the sin/cos of each αi (Appendix).
+Mat5 inertia_from(const Model& m, double d12, double d13, double d23, double s1, double s2,
+                  double s3, double c1, double c2, double c3) {
   Mat5 D;
   // clang-format off
   D << m.J1,       d12,        d13,        -m.K1 * c1, -m.K1 * s1,
@@ -71,6 +68,19 @@ Mat5 inertia_matrix(const Model& m, const Vec5& q) {
   return D;
 }
 
+}  // namespace
+
+Mat5 inertia_matrix(const Model& m, const Vec5& q) {
+  // cos(αi − αj) evaluated directly: this form is the reference the fast paths are tested against.
+  const double a1 = q[0], a2 = q[1], a3 = q[2];
+  const double d12 = m.K2 * m.l1 * std::cos(a1 - a2);
+  const double d13 = m.K3 * m.l1 * std::cos(a1 - a3);
+  const double d23 = m.K3 * m.l2 * std::cos(a2 - a3);
+  const double c1 = std::cos(a1), c2 = std::cos(a2), c3 = std::cos(a3);
+  const double s1 = std::sin(a1), s2 = std::sin(a2), s3 = std::sin(a3);
+  return inertia_from(m, d12, d13, d23, s1, s2, s3, c1, c2, c3);
+}
+
 Mat5 inertia_matrix(const Model& m, const Trig& tr) {
   const double s1 = tr.s[0], s2 = tr.s[1], s3 = tr.s[2];
   const double c1 = tr.c[0], c2 = tr.c[1], c3 = tr.c[2];
@@ -78,15 +88,7 @@ Mat5 inertia_matrix(const Model& m, const Trig& tr) {
   const double d12 = m.K2 * m.l1 * (c1 * c2 + s1 * s2);
   const double d13 = m.K3 * m.l1 * (c1 * c3 + s1 * s3);
   const double d23 = m.K3 * m.l2 * (c2 * c3 + s2 * s3);
-  Mat5 D;
-  // clang-format off
-  D << m.J1,       d12,        d13,        -m.K1 * c1, -m.K1 * s1,
-       d12,        m.J2,       d23,        -m.K2 * c2, -m.K2 * s2,
-       d13,        d23,        m.J3,       -m.K3 * c3, -m.K3 * s3,
-       -m.K1 * c1, -m.K2 * c2, -m.K3 * c3, m.M,        0.0,
-       -m.K1 * s1, -m.K2 * s2, -m.K3 * s3, 0.0,        m.M;
-  // clang-format on
-  return D;
+  return inertia_from(m, d12, d13, d23, s1, s2, s3, c1, c2, c3);
 }
 
 Mat5 coriolis_matrix(const Model& m, const Vec5& q) {
@@ -131,9 +133,6 @@ Vec5 bias_vector(const Model& m, const Vec5& q, const Vec5& qd) {
   h[4] = -m.K1 * c1 * w1 - m.K2 * c2 * w2 - m.K3 * c3 * w3 + m.M * m.g;
   return h;
 }
-
-double knee_angle(const Vec5& q) { return std::numbers::pi + q[0] - q[1]; }
-double hip_angle(const Vec5& q) { return std::numbers::pi + q[1] - q[2]; }
 
 Pose forward_kinematics(const Model& m, const Vec5& q) {
   return forward_kinematics(m, trig_of(q), q);

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <numbers>
 
 namespace jumpsim {
 
@@ -72,8 +73,8 @@ Vec5 gravity_vector(const Model& m, const Vec5& q);
 Vec5 bias_vector(const Model& m, const Vec5& q, const Vec5& qd);
 
 // Knee angle φb = π + α1 − α2 and hip angle φc = π + α2 − α3 (π = straight), rad.
-double knee_angle(const Vec5& q);
-double hip_angle(const Vec5& q);
+inline double knee_angle(const Vec5& q) { return std::numbers::pi + q[0] - q[1]; }
+inline double hip_angle(const Vec5& q) { return std::numbers::pi + q[1] - q[2]; }
 inline double knee_rate(const Vec5& qd) { return qd[0] - qd[1]; }  // φ̇b, rad/s
 inline double hip_rate(const Vec5& qd) { return qd[1] - qd[2]; }   // φ̇c, rad/s
 

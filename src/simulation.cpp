@@ -13,7 +13,6 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
-#include <numbers>
 #include <optional>
 #include <stdexcept>
 
@@ -83,16 +82,17 @@ template <class AccelFn>
 Point solve_point_with(const PhaseContext& ctx, const State& x, const Trig& tr, AccelFn accel) {
   const Params& p = *ctx.params;
   Point pt;
+  const Vec5 q = q_of(x), qd = qd_of(x);
   pt.tr = tr;
-  pt.phi_b = std::numbers::pi + x[0] - x[1];  // knee_angle
-  pt.phi_c = std::numbers::pi + x[1] - x[2];  // hip_angle
-  pt.dphi_b = x[5] - x[6];                    // knee_rate
-  pt.dphi_c = x[6] - x[7];                    // hip_rate
+  pt.phi_b = knee_angle(q);
+  pt.phi_c = hip_angle(q);
+  pt.dphi_b = knee_rate(qd);
+  pt.dphi_c = hip_rate(qd);
   pt.Gamma_b_act =
       knee_actuator_torque(p.control, ctx.phase, ctx.floor_active, pt.phi_b, pt.dphi_b);
   pt.Gamma_bs = knee_spring_torque(p.springs, pt.phi_b);
   pt.Gamma_b = pt.Gamma_b_act + pt.Gamma_bs;  // (22)
-  pt.acc = accel(qd_of(x), pt.Gamma_b);
+  pt.acc = accel(qd, pt.Gamma_b);
   pt.Gamma_cs = hip_spring_torque(p.springs, pt.phi_c);
   pt.Gamma_c_act = pt.acc.Gamma_c - pt.Gamma_cs;  // the drive supplies what the spring does not
   return pt;
@@ -129,7 +129,7 @@ void derivative(const PhaseContext& ctx, const State& x, State& dxdt, const Trig
   derivative_of_point(ctx, x, solve_point(ctx, x, tr), dxdt);
 }
 
-// ∂f/∂x at x (f0 = f(x), tr0 = trig_of(x's α)), 11×11 row-major. Rows of q are exact (q̇ → q, and
+// ∂f/∂x at x (tr0 = trig_of(x's α)), 11×11 row-major. Rows of q are exact (q̇ → q, and
 // ẏ → y in flight); D, h and the torques do not depend on x, y, ẋ, ẏ or W, so the rows of q̈ and Ẇ
 // have entries only in the α (0..2) and α̇ (5..7) columns, all analytic: constrained_dynamics_dalpha
 // and _dalphadot, the controller's gains and the springs. (Forward differences, used before, were
