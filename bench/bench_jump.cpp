@@ -96,5 +96,8 @@ JUMP(rosenbrock4_default, Integrator::rosenbrock4, 1e-7, false);
 JUMP(rosenbrock4_eigen_default, Integrator::rosenbrock4_eigen, 1e-7, false);
 JUMP(rosenbrock4_eigen_default_sink, Integrator::rosenbrock4_eigen, 1e-7, true);
 JUMP(rosenbrock4_eigen_rtol1e_10, Integrator::rosenbrock4_eigen, 1e-10, false);
+JUMP(rodas5p_default, Integrator::rodas5p, 0.0, false);
+JUMP(rodas5p_default_sink, Integrator::rodas5p, 0.0, true);
+JUMP(rodas5p_rtol1e_10, Integrator::rodas5p, 1e-10, false);
 
 }  // namespace

@@ -158,12 +158,13 @@ std::vector<Entry> build_table() {
     e.spec = KeySpec{"simulation.integrator",
                      KeyKind::choice,
                      "",
-                     "stepper: rosenbrock4_eigen (Kaps-Rentrop 4(3), linearly implicit, on "
-                     "fixed-size Eigen; fastest on this stiff problem), rosenbrock4 (the same "
-                     "method, odeint/uBLAS), dopri5 (odeint Dormand-Prince 5(4)), bulirsch_stoer "
-                     "(odeint; needs rtol <= 1e-10 for 1e-6 accuracy)",
-                     "rosenbrock4_eigen | rosenbrock4 | dopri5 | bulirsch_stoer",
-                     {"rosenbrock4_eigen", "rosenbrock4", "dopri5", "bulirsch_stoer"}};
+                     "stepper: rodas5p (Rodas5P 5(4), linearly implicit, on fixed-size Eigen; "
+                     "fastest on this stiff problem), rosenbrock4_eigen (Kaps-Rentrop 4(3), the "
+                     "same implementation), rosenbrock4 (Kaps-Rentrop 4(3), odeint/uBLAS), dopri5 "
+                     "(odeint Dormand-Prince 5(4)), bulirsch_stoer (odeint; needs rtol <= 1e-10 "
+                     "for 1e-6 accuracy)",
+                     "rodas5p | rosenbrock4_eigen | rosenbrock4 | dopri5 | bulirsch_stoer",
+                     {"rodas5p", "rosenbrock4_eigen", "rosenbrock4", "dopri5", "bulirsch_stoer"}};
     e.get_choice = [](const Params& x) -> std::string {
       switch (x.sim.integrator) {
         case Integrator::dopri5:
@@ -174,6 +175,8 @@ std::vector<Entry> build_table() {
           return "rosenbrock4";
         case Integrator::rosenbrock4_eigen:
           return "rosenbrock4_eigen";
+        case Integrator::rodas5p:
+          return "rodas5p";
       }
       return "dopri5";
     };
@@ -181,6 +184,7 @@ std::vector<Entry> build_table() {
       x.sim.integrator = v == "bulirsch_stoer"      ? Integrator::bulirsch_stoer
                          : v == "rosenbrock4"       ? Integrator::rosenbrock4
                          : v == "rosenbrock4_eigen" ? Integrator::rosenbrock4_eigen
+                         : v == "rodas5p"           ? Integrator::rodas5p
                                                     : Integrator::dopri5;
     };
     t.push_back(std::move(e));

@@ -238,9 +238,14 @@ enum class Guard {
   apex,
   foot_apex,
   touchdown,
-  liftoff
+  liftoff,
+  // Sign changes of the drive powers Γb_act φ̇b and Γc_act φ̇c: the kinks of |P| in (24). A step
+  // across one integrates a kink with a method that assumes smoothness (an O(h²) error in W); the
+  // run restarts there instead, without an event row.
+  knee_power_sign,
+  hip_power_sign,
 };
-constexpr int kGuardCount = 9;
+constexpr int kGuardCount = 11;
 
 const char* guard_event_name(Guard g) {
   switch (g) {
@@ -262,31 +267,51 @@ const char* guard_event_name(Guard g) {
       return "touchdown";
     case Guard::liftoff:
       return "liftoff";
+    case Guard::knee_power_sign:
+      return "knee_power_sign";
+    case Guard::hip_power_sign:
+      return "hip_power_sign";
   }
   return "?";
 }
 
 // The guards watched in a phase. Each fires where its value goes from > 0 to ≤ 0.
 std::vector<Guard> active_guards(const PhaseContext& ctx) {
+  std::vector<Guard> g;
   switch (ctx.phase) {
     case Phase::crouch:
-      return {ctx.floor_active ? Guard::floor_off : Guard::floor_on, Guard::thrust_switch,
-              Guard::unplanned_takeoff};
+      g = {ctx.floor_active ? Guard::floor_off : Guard::floor_on, Guard::thrust_switch,
+           Guard::unplanned_takeoff};
+      break;
     case Phase::thrust:
-      return {Guard::takeoff};
+      g = {Guard::takeoff};
+      break;
     case Phase::flight_ascent:
-      return {Guard::apex, Guard::foot_apex, Guard::touchdown};
+      g = {Guard::apex, Guard::foot_apex, Guard::touchdown};
+      break;
     case Phase::flight_descent:
-      return {Guard::foot_apex, Guard::touchdown};
+      g = {Guard::foot_apex, Guard::touchdown};
+      break;
     case Phase::straighten:
-      if (ctx.params->sim.contact == ContactModel::unilateral) return {Guard::liftoff};
-      return {};
+      if (ctx.params->sim.contact == ContactModel::unilateral) g = {Guard::liftoff};
+      break;
   }
-  return {};
+  g.push_back(Guard::knee_power_sign);
+  g.push_back(Guard::hip_power_sign);
+  return g;
 }
 
-// `pt`, when given, is solve_point(ctx, x) already computed by the caller.
-double guard_value(Guard g, const PhaseContext& ctx, const State& x, const Point* pt = nullptr) {
+bool is_power_guard(Guard g) { return g == Guard::knee_power_sign || g == Guard::hip_power_sign; }
+
+// The drive power a power-sign guard watches, in watts.
+double drive_power_of(Guard g, const Point& pt) {
+  return g == Guard::knee_power_sign ? pt.Gamma_b_act * pt.dphi_b : pt.Gamma_c_act * pt.dphi_c;
+}
+
+// `pt`, when given, is solve_point(ctx, x) already computed by the caller. `sign` orients a
+// power-sign guard: the sign of its power where the run last (re)started, 0 while unknown.
+double guard_value(Guard g, const PhaseContext& ctx, const State& x, const Point* pt = nullptr,
+                   double sign = 0.0) {
   const ControlParams& c = ctx.params->control;
   switch (g) {
     case Guard::floor_off:
@@ -307,6 +332,9 @@ double guard_value(Guard g, const PhaseContext& ctx, const State& x, const Point
       return x[9];
     case Guard::touchdown:
       return x[4];
+    case Guard::knee_power_sign:
+    case Guard::hip_power_sign:
+      return sign * drive_power_of(g, pt ? *pt : solve_point(ctx, x));
   }
   return 1.0;
 }
@@ -419,13 +447,22 @@ class Runner {
 
   Sample current_sample() { return evaluate(ctx_, last_t_, last_x_); }
 
-  void restart(const State& x, double t) {
+  // dt0: the first step to try; 0 for restart_dt_ (after a switch of the dynamics).
+  void restart(const State& x, double t, double dt0 = 0.0) {
     last_x_ = x;
     last_t_ = t;
     guards_ = active_guards(ctx_);
-    for (Guard g : guards_) g0_[static_cast<int>(g)] = guard_value(g, ctx_, x);
+    const Point pt = solve_point(ctx_, x);
+    for (Guard g : guards_) {
+      const int gi = static_cast<int>(g);
+      if (is_power_guard(g)) {
+        const double P = drive_power_of(g, pt);
+        power_sign_[gi] = P > 0.0 ? 1.0 : P < 0.0 ? -1.0 : 0.0;
+      }
+      g0_[gi] = guard_value(g, ctx_, x, &pt, power_sign_[gi]);
+    }
     system_.has_cached = false;  // the phase (and so f) may have changed
-    stepper_.initialize(x, t, restart_dt_);
+    stepper_.initialize(x, t, dt0 > 0.0 ? dt0 : restart_dt_);
   }
 
   void emit(const Sample& s) {
@@ -548,6 +585,7 @@ class Runner {
   void handle_step(double t0, double t1) {
     const SimOptions& o = params_.sim;
     const State x1 = stepper_.current_state();
+    last_dt_ = t1 - t0;
 
     // Earliest guard that fired inside the step, located on the dense output.
     std::optional<Guard> fired;
@@ -562,11 +600,11 @@ class Runner {
     system_.has_cached = true;
     for (Guard g : guards_) {
       const int gi = static_cast<int>(g);
-      g1[gi] = guard_value(g, ctx_, x1, &pt1);
+      g1[gi] = guard_value(g, ctx_, x1, &pt1, power_sign_[gi]);
       if (!(g0_[gi] > 0.0 && g1[gi] <= 0.0)) continue;
       auto f = [&](double t) {
         stepper_.calc_state(t, xs);
-        return guard_value(g, ctx_, xs);
+        return guard_value(g, ctx_, xs, nullptr, power_sign_[gi]);
       };
       std::uintmax_t iters = 200;
       const double tol = o.event_tol;
@@ -588,7 +626,16 @@ class Runner {
         refine_R_y(t0, t1, last_R_y_, s1.R_y, x1, pt1.tr);
       observe(s1);
       check_invariants(x1, pt1);
-      for (Guard g : guards_) g0_[static_cast<int>(g)] = g1[static_cast<int>(g)];
+      for (Guard g : guards_) {
+        const int gi = static_cast<int>(g);
+        g0_[gi] = g1[gi];
+        // A power that was zero at the restart is oriented by its first non-zero value.
+        if (is_power_guard(g) && power_sign_[gi] == 0.0) {
+          const double P = drive_power_of(g, pt1);
+          power_sign_[gi] = P > 0.0 ? 1.0 : P < 0.0 ? -1.0 : 0.0;
+          g0_[gi] = std::abs(P);
+        }
+      }
       prev_R_y_ = last_R_y_;
       last_R_y_ = s1.R_y;
       last_x_ = x1;
@@ -597,13 +644,44 @@ class Runner {
       return;
     }
 
-    const double te = hits_end ? o.t_end : t_fire;
+    double te = hits_end ? o.t_end : t_fire;
     State xe;
-    stepper_.calc_state(te, xe);
+    if constexpr (requires { stepper_.step_to(std::ref(system_), te); }) {
+      // The implicit steppers step from t0 to the event: the state there, where the next phase
+      // starts from, then has the accuracy of a step rather than that of the dense output.
+      if (te < t1) {
+        stepper_.step_to(std::ref(system_), te);
+        // The event was located on the dense output, so the guard at the stepped state is off
+        // zero by the dense output's error. One Newton step on G(t) = g(x(t)), x(t) the state of
+        // one step from t0 to t (the slope from the new dense output), puts the event on the
+        // steps' trajectory. Not for the power kinks, whose place only needs to be close.
+        if (fired && !is_power_guard(*fired)) {
+          const Guard g = *fired;
+          const double sign = power_sign_[static_cast<int>(g)];
+          const double G = guard_value(g, ctx_, stepper_.current_state(), nullptr, sign);
+          const double d = 1e-3 * (te - t0);
+          stepper_.calc_state(te - d, xs);
+          const double slope = (G - guard_value(g, ctx_, xs, nullptr, sign)) / d;
+          const double tn = te - G / slope;
+          if (G != 0.0 && std::isfinite(tn) && tn > t0 && tn <= t1) {
+            stepper_.step_to(std::ref(system_), tn);
+            te = tn;
+          }
+        }
+      }
+      xe = stepper_.current_state();
+    } else {
+      stepper_.calc_state(te, xe);
+    }
     emit_samples_until(te, false);
     const Sample se = evaluate(ctx_, te, xe);
+    const Point pte = solve_point(ctx_, xe);
+    // The part of the step up to the event can hold an extremum of R_y too (the thrust's peak
+    // lies in the take-off step when the steps are long).
+    if (ctx_.phase == Phase::thrust || ctx_.phase == Phase::straighten)
+      refine_R_y(t0, te, last_R_y_, se.R_y, xe, pte.tr);
     observe(se);
-    check_invariants(xe, solve_point(ctx_, xe));
+    check_invariants(xe, pte);
     last_x_ = xe;
     last_t_ = te;
     if (hits_end) {
@@ -680,11 +758,23 @@ class Runner {
         if (std::isnan(m.apex)) m.apex = t;
         switch_phase("apex", t, Phase::flight_descent, s, x);
         return;
+      case Guard::knee_power_sign:
+      case Guard::hip_power_sign: {
+        // A kink of |P| only: the dynamics, and so the step size, stay. The power has changed
+        // sign here; the stepped state may still show the old one by a rounding-level amount, so
+        // the new orientation is set rather than read (the guard waits until it is clear of zero).
+        const int gi = static_cast<int>(g);
+        const double flipped = -power_sign_[gi];
+        restart(x, t, last_dt_);
+        power_sign_[gi] = flipped;
+        g0_[gi] = guard_value(g, ctx_, x, nullptr, flipped);
+        return;
+      }
       case Guard::foot_apex: {
         record_event("foot_apex", t, from, from, s, s);
         emit(s);
         // A marker only: continue the step from here without changing the dynamics.
-        restart(x, t);
+        restart(x, t, last_dt_);
         return;
       }
       case Guard::touchdown: {
@@ -848,6 +938,7 @@ class Runner {
   Result result_;
   std::vector<Guard> guards_;
   std::array<double, kGuardCount> g0_{};
+  std::array<double, kGuardCount> power_sign_{};  // orientation of the power-sign guards
   State last_x_{};
   double last_t_ = 0.0;
   double last_R_y_ = 0.0;
@@ -859,6 +950,7 @@ class Runner {
   double phase_W0_ = 0.0;
   double max_power_res_ = 0.0, max_power_ = 0.0;
   double restart_dt_ = 1e-5;
+  double last_dt_ = 0.0;  // size of the last accepted step, s
   bool done_ = false;
 };
 
@@ -879,6 +971,11 @@ Result simulate(const Params& params, const SampleSink& sink) {
     }
     case Integrator::rosenbrock4_eigen: {
       using Stepper = Rosenbrock4Fixed<std::tuple_size_v<State>, 5>;  // (q[5], q̇[5], W)
+      Runner<Stepper> r(params, Stepper(o.atol, o.rtol, o.max_step), sink);
+      return r.run();
+    }
+    case Integrator::rodas5p: {
+      using Stepper = Rodas5PFixed<std::tuple_size_v<State>, 5>;
       Runner<Stepper> r(params, Stepper(o.atol, o.rtol, o.max_step), sink);
       return r.run();
     }

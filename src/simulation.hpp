@@ -19,6 +19,7 @@ enum class Integrator {
   bulirsch_stoer,     // extrapolation, dense output (explicit)
   rosenbrock4,        // Kaps–Rentrop 4(3), linearly implicit (stiff), dense output: odeint/uBLAS
   rosenbrock4_eigen,  // the same method and controller on fixed-size Eigen types (no heap)
+  rodas5p,            // Rodas5P 5(4), linearly implicit (stiff), on fixed-size Eigen types
 };
 enum class ContactModel {
   bilateral,   // feet stay down after touchdown to t_end; R_y < 0 is reported as a warning
@@ -29,11 +30,11 @@ struct SimOptions {
   double t_end = 1.8;  // s
   // Default chosen from the work–precision table (README): the cheapest setting whose summary is
   // within 1e-6 of an rtol 1e-12 run.
-  Integrator integrator = Integrator::rosenbrock4_eigen;
+  Integrator integrator = Integrator::rodas5p;
   double rtol = 1.0e-7;         // relative tolerance of the stepper
   double atol = 1.0e-9;         // absolute tolerance of the stepper
   double sample_rate = 1000.0;  // rows of the time series per second, Hz
-  double max_step = 0.01;  // largest step, s (guards that cross twice within one step are missed)
+  double max_step = 0.02;  // largest step, s (guards that cross twice within one step are missed)
   double event_tol = 1.0e-12;        // width of the bracket that locates an event, s
   std::int64_t max_steps = 2000000;  // step-count limit (odeint max_step_checker semantics)
   ContactModel contact = ContactModel::bilateral;

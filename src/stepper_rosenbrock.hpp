@@ -60,14 +60,93 @@ class Rosenbrock4Stepper {
   Vector current_{};
 };
 
-// The Kaps–Rentrop 4(3) method (the coefficient set odeint's rosenbrock4 uses), with the same
-// error norm, step-size controller and dense output as odeint's rosenbrock4_controller /
-// rosenbrock4_dense_output, written here on fixed-size Eigen types: no heap, and the Jacobian
-// computed once per step (reused when a try is rejected, since x does not change). Same interface
-// as Rosenbrock4Stepper, except that the system provides
+// Coefficients of the two linearly implicit (Rosenbrock–Wanner) methods, in the form of Hairer &
+// Wanner's RODAS code (stage inputs a_ij, stage couplings C_ij/h, dense-output rows H):
+//   g_i = (I/(γh) − J)⁻¹ (f(x + Σ_j<i a_ij g_j) + Σ_j<i (C_ij/h) g_j),
+// both stiffly accurate: x_new is the last stage's input plus its increment g_S, and g_S is the
+// error estimate. The dense output is x(t_old + θh) = (1−θ) x_old + θ (x_new + (1−θ)(K1 + θ(K2 + θ
+// K3))), K_k = Σ_j H_kj g_j.
+//
+// KapsRentrop4: the 4(3) set of odeint's rosenbrock4 (default_rosenbrock_coefficients), L-stable,
+// 6 stages, dense output of order 3.
+struct KapsRentrop4 {
+  static constexpr int S = 6;                   // stages
+  static constexpr int NH = 2;                  // dense-output rows
+  static constexpr double gamma = 0.25;         // γ
+  static constexpr double err_exponent = 0.25;  // 1 / (order of the embedded method + 1)
+  static constexpr double A[S][S] = {
+      {},
+      {0.1544000000000000e+01},
+      {0.9466785280815826e+00, 0.2557011698983284e+00},
+      {0.3314825187068521e+01, 0.2896124015972201e+01, 0.9986419139977817e+00},
+      {0.1221224509226641e+01, 0.6019134481288629e+01, 0.1253708332932087e+02,
+       -0.6878860361058950e+00},
+      {0.1221224509226641e+01, 0.6019134481288629e+01, 0.1253708332932087e+02,
+       -0.6878860361058950e+00, 1.0}};
+  static constexpr double C[S][S] = {
+      {},
+      {-0.5668800000000000e+01},
+      {-0.2430093356833875e+01, -0.2063599157091915e+00},
+      {-0.1073529058151375e+00, -0.9594562251023355e+01, -0.2047028614809616e+02},
+      {0.7496443313967647e+01, -0.1024680431464352e+02, -0.3399990352819905e+02,
+       0.1170890893206160e+02},
+      {0.8083246795921522e+01, -0.7981132988064893e+01, -0.3152159432874371e+02,
+       0.1631930543123136e+02, -0.6058818238834054e+01}};
+  static constexpr double H[NH][S] = {
+      {0.1012623508344586e+02, -0.7487995877610167e+01, -0.3480091861555747e+02,
+       -0.7992771707568823e+01, 0.1025137723295662e+01, 0.0},
+      {-0.6762803392801253e+00, 0.6087714651680015e+01, 0.1643084320892478e+02,
+       0.2476722511418386e+02, -0.6594389125716872e+01, 0.0}};
+};
+
+// Rodas5P (Steinebach 2023, BIT Numer. Math. 63:27): order 5 with an embedded order-4 estimate,
+// L-stable, 8 stages, dense output of order 4. Coefficients as published with OrdinaryDiffEq.jl's
+// Rodas5P tableau (the test suite checks the orders of step and dense output).
+struct Rodas5P {
+  static constexpr int S = 8;
+  static constexpr int NH = 3;
+  static constexpr double gamma = 0.21193756319429014;
+  static constexpr double err_exponent = 0.2;
+  static constexpr double A[S][S] = {
+      {},
+      {3.0},
+      {2.849394379747939, 0.45842242204463923},
+      {-6.954028509809101, 2.489845061869568, -10.358996098473584},
+      {2.8029986275628964, 0.5072464736228206, -0.3988312541770524, -0.04721187230404641},
+      {-7.502846399306121, 2.561846144803919, -11.627539656261098, -0.18268767659942256,
+       0.030198172008377946},
+      {-7.502846399306121, 2.561846144803919, -11.627539656261098, -0.18268767659942256,
+       0.030198172008377946, 1.0},
+      {-7.502846399306121, 2.561846144803919, -11.627539656261098, -0.18268767659942256,
+       0.030198172008377946, 1.0, 1.0}};
+  static constexpr double C[S][S] = {
+      {},
+      {-14.155112264123755},
+      {-17.97296035885952, -2.859693295451294},
+      {147.12150275711716, -1.41221402718213, 71.68940251302358},
+      {165.43517024871676, -0.4592823456491126, 42.90938336958603, -5.961986721573306},
+      {24.854864614690072, -3.0009227002832186, 47.4931110020768, 5.5814197821558125,
+       -0.6610691825249471},
+      {30.91273214028599, -3.1208243349937974, 77.79954646070892, 34.28646028294783,
+       -19.097331116725623, -28.087943162872662},
+      {37.80277123390563, -3.2571969029072276, 112.26918849496327, 66.9347231244047,
+       -40.06618937091002, -54.66780262877968, -9.48861652309627}};
+  static constexpr double H[NH][S] = {
+      {25.948786856663858, -2.5579724845846235, 10.433815404888879, -2.3679251022685204,
+       0.524948541321073, 1.1241088310450404, 0.4272876194431874, -0.17202221070155493},
+      {-9.91568850695171, -0.9689944594115154, 3.0438037242978453, -24.495224566215796,
+       20.176138334709044, 15.98066361424651, -6.789040303419874, -6.710236069923372},
+      {11.419903575922262, 2.8879645146136994, 72.92137995996029, 80.12511834622643,
+       -52.072871366152654, -59.78993625266729, -0.15582684282751913, 4.883087185713722}};
+};
+
+// A Rosenbrock method (Tableau above) with odeint's rosenbrock4_controller error norm and step-size
+// controller (the exponent taken from the embedded order) and the method's dense output, written
+// on fixed-size Eigen types: no heap, and the Jacobian computed once per step (reused when a try
+// is rejected, since x does not change). Same interface as Rosenbrock4Stepper, plus step_to, except
+// that the system provides
 //   void jacobian(const double* x, const double* f, double* J);   // f = f(x), already computed
 // so that a finite-difference Jacobian would not need to evaluate f(x) again.
-//
 // The linear systems (I/(γh) − J) z = r. With NQ = 0, an N×N PartialPivLU. With NQ > 0 the state
 // is read as (p[NQ], v[NQ], w[N − 2NQ]) — positions, velocities and quadratures — and where J has
 // the structure of a mechanical system,
@@ -76,15 +155,14 @@ class Rosenbrock4Stepper {
 // reduced to NQ unknowns: zp_i for e_i = 1 (then zv_i = c zp_i − rp_i, c = 1/(γh)), zv_i for e_i =
 // 0 (then zp_i = rp_i / c); the velocity rows give an NQ×NQ system, and the quadrature rows are
 // explicit: zw = (rw + ∂ẇ/∂p zp + ∂ẇ/∂v zv) / c.
-template <int N, int NQ = 0>
-class Rosenbrock4Fixed {
-  static_assert(NQ >= 0 && 2 * NQ <= N,
-                "Rosenbrock4Fixed: N must hold NQ positions and velocities");
+template <int N, int NQ = 0, class Tableau = KapsRentrop4>
+class RosenbrockFixed {
+  static_assert(NQ >= 0 && 2 * NQ <= N, "RosenbrockFixed: N must hold NQ positions and velocities");
 
  public:
   using Vector = std::array<double, N>;
 
-  Rosenbrock4Fixed(double atol, double rtol, double max_dt)
+  RosenbrockFixed(double atol, double rtol, double max_dt)
       : atol_(atol), rtol_(rtol), max_dt_(max_dt) {}
 
   void initialize(const Vector& x, double t, double dt) {
@@ -121,11 +199,44 @@ class Rosenbrock4Fixed {
   const Vector& current_state() const { return current_; }
 
   void calc_state(double t, Vector& out) const {
+    if (!K_ready_) {  // formed on first use: runs without rows or events rarely need it
+      for (int k = 0; k < NH; ++k) {
+        K_[k].setZero();
+        for (int j = 0; j < S; ++j)
+          if (Tableau::H[k][j] != 0.0) K_[k] += Tableau::H[k][j] * g_[j];
+      }
+      K_ready_ = true;
+    }
     const double s = (t - t_old_) / (t_ - t_old_), s1 = 1.0 - s;
-    V::Map(out.data()) = x_old_ * s1 + s * (x_ + s1 * (cont3_ + s * cont4_));
+    V p = K_[NH - 1];
+    for (int k = NH - 2; k >= 0; --k) p = K_[k] + s * p;
+    V::Map(out.data()) = x_old_ * s1 + s * (x_ + s1 * p);
+  }
+
+  // Replaces the last step by one step from its start to t (t_old < t ≤ t_new), taken whatever its
+  // error estimate: the state at an event then has the accuracy of a step, not of the dense output.
+  // The dense output covers [t_old, t] afterwards; the controller is left for initialize.
+  template <class System>
+  void step_to(std::reference_wrapper<System> sys, double t) {
+    System& s = sys.get();
+    x_ = x_old_;
+    t_ = t_old_;
+    V f0;
+    s.rhs(x_.data(), f0.data());
+    RowMat J;
+    s.jacobian(x_.data(), f0.data(), J.data());
+    structured_ = NQ > 0 && has_structure(J);
+    V xnew, xerr;
+    forced_ = true;
+    try_step(s, f0, J, t - t_old_, xnew, xerr);
+    forced_ = false;
+    t_ = t;
+    x_ = xnew;
+    V::Map(current_.data()) = x_;
   }
 
  private:
+  static constexpr int S = Tableau::S, NH = Tableau::NH;
   using V = Eigen::Matrix<double, N, 1>;
   using RowMat = Eigen::Matrix<double, N, N, Eigen::RowMajor>;
   static constexpr int NR = NQ > 0 ? NQ : 1;  // size of the reduced system (unused when NQ = 0)
@@ -160,8 +271,8 @@ class Rosenbrock4Fixed {
   // A = ∂v̇/∂p, B = ∂v̇/∂v, the velocity rows read M u = r_v + G r_p with
   //   M = c·diag(c e + 1 − e) − A E − B (c E + 1 − E),   G = A (1 − E)/c − B E + c E,
   // so u = M⁻¹ (r_v + G r_p): M is LU-factored once per try (partial pivoting, by hand: Eigen's
-  // PartialPivLU goes through blocked kernels, several times slower at this size) and each of the
-  // six stage solves is a product with G and two triangular solves.
+  // PartialPivLU goes through blocked kernels, several times slower at this size) and each stage
+  // solve is a product with G and two triangular solves.
   struct Linear {
     const RowMat* J = nullptr;
     double c = 0;
@@ -273,48 +384,24 @@ class Rosenbrock4Fixed {
   // One try of size dt from x_; on success advances t_, sets the next dt_ and the dense output.
   template <class System>
   bool try_step(System& s, const V& f0, const RowMat& J, double dt, V& xnew, V& xerr) {
-    // Kaps–Rentrop coefficients (the set of odeint's default_rosenbrock_coefficients).
-    constexpr double gamma = 0.25;
-    constexpr double c21 = -0.5668800000000000e+01, a21 = 0.1544000000000000e+01;
-    constexpr double c31 = -0.2430093356833875e+01, c32 = -0.2063599157091915e+00;
-    constexpr double a31 = 0.9466785280815826e+00, a32 = 0.2557011698983284e+00;
-    constexpr double c41 = -0.1073529058151375e+00, c42 = -0.9594562251023355e+01,
-                     c43 = -0.2047028614809616e+02;
-    constexpr double a41 = 0.3314825187068521e+01, a42 = 0.2896124015972201e+01,
-                     a43 = 0.9986419139977817e+00;
-    constexpr double c51 = 0.7496443313967647e+01, c52 = -0.1024680431464352e+02,
-                     c53 = -0.3399990352819905e+02, c54 = 0.1170890893206160e+02;
-    constexpr double a51 = 0.1221224509226641e+01, a52 = 0.6019134481288629e+01,
-                     a53 = 0.1253708332932087e+02, a54 = -0.6878860361058950e+00;
-    constexpr double c61 = 0.8083246795921522e+01, c62 = -0.7981132988064893e+01,
-                     c63 = -0.3152159432874371e+02, c64 = 0.1631930543123136e+02,
-                     c65 = -0.6058818238834054e+01;
-    constexpr double d21 = 0.1012623508344586e+02, d22 = -0.7487995877610167e+01,
-                     d23 = -0.3480091861555747e+02, d24 = -0.7992771707568823e+01,
-                     d25 = 0.1025137723295662e+01;
-    constexpr double d31 = -0.6762803392801253e+00, d32 = 0.6087714651680015e+01,
-                     d33 = 0.1643084320892478e+02, d34 = 0.2476722511418386e+02,
-                     d35 = -0.6594389125716872e+01;
-    // The system is autonomous: ∂f/∂t = 0, so the d_i dt ∂f/∂t terms vanish.
-    lin_.factor(J, 1.0 / (gamma * dt), structured_);
+    using T = Tableau;
+    // The system is autonomous: ∂f/∂t = 0, so the d_i h ∂f/∂t terms vanish.
+    lin_.factor(J, 1.0 / (T::gamma * dt), structured_);
     const Linear& lu = lin_;
-    V f, xt;
-    const V g1 = lu.solve(f0);
-    xt = x_ + a21 * g1;
-    s.rhs(xt.data(), f.data());
-    const V g2 = lu.solve(V(f + (c21 / dt) * g1));
-    xt = x_ + a31 * g1 + a32 * g2;
-    s.rhs(xt.data(), f.data());
-    const V g3 = lu.solve(V(f + (c31 * g1 + c32 * g2) / dt));
-    xt = x_ + a41 * g1 + a42 * g2 + a43 * g3;
-    s.rhs(xt.data(), f.data());
-    const V g4 = lu.solve(V(f + (c41 * g1 + c42 * g2 + c43 * g3) / dt));
-    xt = x_ + a51 * g1 + a52 * g2 + a53 * g3 + a54 * g4;
-    s.rhs(xt.data(), f.data());
-    const V g5 = lu.solve(V(f + (c51 * g1 + c52 * g2 + c53 * g3 + c54 * g4) / dt));
-    xt += g5;
-    s.rhs(xt.data(), f.data());
-    xerr = lu.solve(V(f + (c61 * g1 + c62 * g2 + c63 * g3 + c64 * g4 + c65 * g5) / dt));
+    const double inv_dt = 1.0 / dt;
+    std::array<V, S>& g = g_;
+    V f, xt, r;
+    g[0] = lu.solve(f0);
+    for (int i = 1; i < S; ++i) {
+      xt = x_;
+      for (int j = 0; j < i; ++j)
+        if (T::A[i][j] != 0.0) xt += T::A[i][j] * g[j];
+      s.rhs(xt.data(), f.data());
+      r.setZero();
+      for (int j = 0; j < i; ++j) r += T::C[i][j] * g[j];
+      g[i] = lu.solve(V(f + inv_dt * r));
+    }
+    xerr = g[S - 1];
     xnew = xt + xerr;
 
     // Error norm and step-size control of rosenbrock4_controller.
@@ -325,12 +412,11 @@ class Rosenbrock4Fixed {
     }
     err = std::sqrt(err / N);
     constexpr double safe = 0.9, fac1 = 5.0, fac2 = 1.0 / 6.0;
-    // x^(1/4) as two square roots: the same value to rounding, a fraction of pow's cost.
-    double fac = std::max(fac2, std::min(fac1, std::sqrt(std::sqrt(err)) / safe));
+    double fac = std::max(fac2, std::min(fac1, root(err) / safe));
     double dt_new = dt / fac;
     // As odeint's controller: `err > 1` rejects, so a NaN error is accepted and the caller sees
     // the non-finite state (rejecting it would shrink dt until the step-adjustment limit).
-    if (err > 1.0) {
+    if (err > 1.0 && !forced_) {
       dt_ = dt_new;
       last_rejected_ = true;
       return false;
@@ -338,7 +424,7 @@ class Rosenbrock4Fixed {
     if (first_step_) {
       first_step_ = false;
     } else {
-      double fac_pred = (dt_old_ / dt) * std::sqrt(std::sqrt(err * err / err_old_)) / safe;
+      double fac_pred = (dt_old_ / dt) * root(err * err / err_old_) / safe;
       fac_pred = std::max(fac2, std::min(fac1, fac_pred));
       fac = std::max(fac, fac_pred);
       dt_new = dt / fac;
@@ -349,17 +435,33 @@ class Rosenbrock4Fixed {
     t_ += dt;
     dt_ = max_dt_ > 0 ? std::min(max_dt_, dt_new) : dt_new;
     last_rejected_ = false;
-    cont3_ = d21 * g1 + d22 * g2 + d23 * g3 + d24 * g4 + d25 * g5;
-    cont4_ = d31 * g1 + d32 * g2 + d33 * g3 + d34 * g4 + d35 * g5;
+    K_ready_ = false;
     return true;
   }
 
+  // x^(err_exponent): two square roots for 1/4 (the same value to rounding, a fraction of pow's
+  // cost), pow otherwise.
+  static double root(double x) {
+    if constexpr (Tableau::err_exponent == 0.25) return std::sqrt(std::sqrt(x));
+    return std::pow(x, Tableau::err_exponent);
+  }
+
   double atol_, rtol_, max_dt_;
-  V x_ = V::Zero(), x_old_ = V::Zero(), cont3_ = V::Zero(), cont4_ = V::Zero();
+  V x_ = V::Zero(), x_old_ = V::Zero();
+  std::array<V, S> g_{};           // stage increments of the last try (the accepted step's)
+  mutable std::array<V, NH> K_{};  // dense-output vectors K_k = Σ_j H_kj g_j, from g_
+  mutable bool K_ready_ = false;
   double t_ = 0, t_old_ = 0, dt_ = 0, dt_old_ = 0, err_old_ = 1;
   bool first_step_ = true, last_rejected_ = false, structured_ = false;
+  bool forced_ = false;  // step_to: accept whatever the error
   Linear lin_;
   Vector current_{};
 };
+
+// The Kaps–Rentrop 4(3) method of odeint's rosenbrock4, and Rodas5P.
+template <int N, int NQ = 0>
+using Rosenbrock4Fixed = RosenbrockFixed<N, NQ, KapsRentrop4>;
+template <int N, int NQ = 0>
+using Rodas5PFixed = RosenbrockFixed<N, NQ, Rodas5P>;
 
 }  // namespace jumpsim

@@ -24,9 +24,9 @@ landing:
   contact: bilateral                 # bilateral: feet stay down (R_y < 0 is reported); unilateral: may hop again
 simulation:
   t_end: 1.8                         # s
-  integrator: rosenbrock4_eigen      # rosenbrock4_eigen | rosenbrock4 | dopri5 | bulirsch_stoer
+  integrator: rodas5p                # rodas5p | rosenbrock4_eigen | rosenbrock4 | dopri5 | bulirsch_stoer
   rtol: 1.0e-7
   atol: 1.0e-9
   sample_rate: 1000                  # Hz, rows of timeseries.csv (events always get a row)
-  max_step: 0.01                     # s, largest step
+  max_step: 0.02                     # s, largest step
   max_steps: 2000000                 # step-count limit
