@@ -6,12 +6,13 @@
 #include "simulation.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <boost/math/tools/minima.hpp>
 #include <boost/math/tools/toms748_solve.hpp>
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
-#include <cstring>
 #include <limits>
 #include <optional>
 #include <stdexcept>
@@ -773,8 +774,11 @@ class Runner {
       case Guard::foot_apex: {
         record_event("foot_apex", t, from, from, s, s);
         emit(s);
-        // A marker only: continue the step from here without changing the dynamics.
+        // A marker only: continue the step from here without changing the dynamics. The stepped
+        // state may lie a rounding-level amount before the crossing; the guard waits for the
+        // next step end rather than fire again at once.
         restart(x, t, last_dt_);
+        g0_[static_cast<int>(g)] = std::min(g0_[static_cast<int>(g)], 0.0);
         return;
       }
       case Guard::touchdown: {
@@ -891,8 +895,14 @@ class Runner {
     State cached_x{}, cached_f{};
     Trig cached_tr{};
     bool has_cached = false;
+    // Bitwise equality, entry by entry: a stage point differs from the step start in its first
+    // entries, so this usually stops at once (a memcmp call cost 4 % of a jump).
     bool is_cached(const double* xp) const {
-      return has_cached && std::memcmp(xp, cached_x.data(), sizeof(State)) == 0;
+      if (!has_cached) return false;
+      for (std::size_t i = 0; i < cached_x.size(); ++i)
+        if (std::bit_cast<std::uint64_t>(xp[i]) != std::bit_cast<std::uint64_t>(cached_x[i]))
+          return false;
+      return true;
     }
     Trig trig_at(const double* xp) const {
       return has_cached ? trig_close_to(xp, cached_x, cached_tr)

@@ -179,17 +179,15 @@ class RosenbrockFixed {
     System& s = sys.get();
     x_old_ = x_;
     t_old_ = t_;
-    V f0;
-    s.rhs(x_.data(), f0.data());
-    RowMat J;
-    s.jacobian(x_.data(), f0.data(), J.data());
-    structured_ = NQ > 0 && has_structure(J);
+    s.rhs(x_.data(), f0_.data());
+    s.jacobian(x_.data(), f0_.data(), J0_.data());
+    structured_ = NQ > 0 && has_structure(J0_);
     V xnew, xerr;
     for (int fails = 0;; ++fails) {
       if (fails > 500) throw std::runtime_error("rosenbrock4: step size adjustment failed");
       if (max_dt_ > 0 && dt_ > max_dt_) dt_ = max_dt_;
       const double dt = dt_;
-      if (try_step(s, f0, J, dt, xnew, xerr)) break;
+      if (try_step(s, f0_, J0_, dt, xnew, xerr)) break;
     }
     x_ = xnew;
     V::Map(current_.data()) = x_;
@@ -221,14 +219,9 @@ class RosenbrockFixed {
     System& s = sys.get();
     x_ = x_old_;
     t_ = t_old_;
-    V f0;
-    s.rhs(x_.data(), f0.data());
-    RowMat J;
-    s.jacobian(x_.data(), f0.data(), J.data());
-    structured_ = NQ > 0 && has_structure(J);
     V xnew, xerr;
     forced_ = true;
-    try_step(s, f0, J, t - t_old_, xnew, xerr);
+    try_step(s, f0_, J0_, t - t_old_, xnew, xerr);  // f and J at x_old: the last step's
     forced_ = false;
     t_ = t;
     x_ = xnew;
@@ -393,9 +386,13 @@ class RosenbrockFixed {
     V f, xt, r;
     g[0] = lu.solve(f0);
     for (int i = 1; i < S; ++i) {
-      xt = x_;
-      for (int j = 0; j < i; ++j)
-        if (T::A[i][j] != 0.0) xt += T::A[i][j] * g[j];
+      if (kChained[i]) {
+        xt += g[i - 1];  // the stiffly accurate tail: this stage's input is the last one's output
+      } else {
+        xt = x_;
+        for (int j = 0; j < i; ++j)
+          if (T::A[i][j] != 0.0) xt += T::A[i][j] * g[j];
+      }
       s.rhs(xt.data(), f.data());
       r.setZero();
       for (int j = 0; j < i; ++j) r += T::C[i][j] * g[j];
@@ -439,6 +436,18 @@ class RosenbrockFixed {
     return true;
   }
 
+  // Whether stage i's input is stage i − 1's plus g_{i−1} (row i of A = row i − 1 + e_{i−1}),
+  // worked out at compile time.
+  static constexpr std::array<bool, Tableau::S> kChained = [] {
+    std::array<bool, Tableau::S> c{};
+    for (int i = 2; i < Tableau::S; ++i) {
+      c[i] = true;
+      for (int j = 0; j < i; ++j)
+        if (Tableau::A[i][j] != Tableau::A[i - 1][j] + (j == i - 1 ? 1.0 : 0.0)) c[i] = false;
+    }
+    return c;
+  }();
+
   // x^(err_exponent): two square roots for 1/4 (the same value to rounding, a fraction of pow's
   // cost), pow otherwise.
   static double root(double x) {
@@ -448,6 +457,8 @@ class RosenbrockFixed {
 
   double atol_, rtol_, max_dt_;
   V x_ = V::Zero(), x_old_ = V::Zero();
+  V f0_ = V::Zero();  // f and ∂f/∂x at the last step's start, x_old_
+  RowMat J0_ = RowMat::Zero();
   std::array<V, S> g_{};           // stage increments of the last try (the accepted step's)
   mutable std::array<V, NH> K_{};  // dense-output vectors K_k = Σ_j H_kj g_j, from g_
   mutable bool K_ready_ = false;

@@ -123,6 +123,46 @@ TEST(Simulation, EventSequence) {
   EXPECT_EQ(names, expected);
 }
 
+// Each event's state lies on its guard — the implicit steppers step to the event and correct its
+// time by one Newton step, the explicit ones read the dense output at the located root — and no
+// event is reported twice (a stepped state a rounding-level amount before a marker's crossing must
+// not fire it again). The bounds are the guards' rates times a few event_tol (1e-12 s): |ÿ_G| = g,
+// |ÿ| of the foot and |ẏ| at touchdown below 100 m/s² and 10 m/s, Ṙ_y below 1e6 N/s.
+TEST(Simulation, EventStatesLieOnTheirGuards) {
+  for (Integrator integ :
+       {Integrator::rodas5p, Integrator::rosenbrock4_eigen, Integrator::dopri5}) {
+    Params p;
+    p.sim.integrator = integ;
+    const Result r = simulate(p);
+    ASSERT_EQ(r.status, Status::ok) << r.message;
+    int takeoffs = 0, apexes = 0, touchdowns = 0, foot_apexes = 0;
+    for (std::size_t k = 0; k < r.events.size(); ++k) {
+      const Event& e = r.events[k];
+      const Sample& s = e.before;
+      if (e.name == "takeoff") {
+        ++takeoffs;
+        EXPECT_LT(std::abs(s.R_y), 1e-6) << static_cast<int>(integ);
+      } else if (e.name == "apex") {
+        ++apexes;
+        EXPECT_LT(std::abs(s.G.dy), 1e-10) << static_cast<int>(integ);
+      } else if (e.name == "foot_apex") {
+        ++foot_apexes;
+        EXPECT_LT(std::abs(s.qd[4]), 1e-10) << static_cast<int>(integ);
+      } else if (e.name == "touchdown") {
+        ++touchdowns;
+        EXPECT_LT(std::abs(s.q[4]), 1e-10) << static_cast<int>(integ);
+      }
+      if (k > 0 && e.name == r.events[k - 1].name) {
+        EXPECT_GT(e.t - r.events[k - 1].t, 1e-6) << e.name << " twice at t = " << e.t;
+      }
+    }
+    EXPECT_EQ(takeoffs, 1);
+    EXPECT_EQ(apexes, 1);
+    EXPECT_EQ(touchdowns, 1);
+    EXPECT_EQ(foot_apexes, 2);  // the foot rises, dips and rises again before the apex of G
+  }
+}
+
 TEST(Simulation, CentreOfMassStaysOnTheVertical) {
   double worst = 0.0;
   for (const Sample& s : tight_run().samples) worst = std::max(worst, std::abs(s.G.x));

@@ -54,15 +54,17 @@ TEST_P(EachIntegrator, ReproducesThePaperNumbersToOnePpm) {
 }
 
 // Each at its recommended tolerance, the loosest rung of data/work_precision.csv within 1e-6 of the
-// rtol 1e-12 run: dopri5 1e-8 (the config default), bulirsch_stoer 1e-10, rosenbrock4 1e-7.
+// rtol 1e-12 run: dopri5 1e-8, bulirsch_stoer 1e-10, rosenbrock4 and rodas5p (the default) 1e-7.
 INSTANTIATE_TEST_SUITE_P(Integrators, EachIntegrator,
                          ::testing::Values(Case{Integrator::dopri5, 1e-8, 1e-10},
                                            Case{Integrator::bulirsch_stoer, 1e-10, 1e-12},
                                            Case{Integrator::rosenbrock4, 1e-7, 1e-9},
-                                           Case{Integrator::rosenbrock4_eigen, 1e-7, 1e-9}));
+                                           Case{Integrator::rosenbrock4_eigen, 1e-7, 1e-9},
+                                           Case{Integrator::rodas5p, 1e-7, 1e-9}));
 
 TEST(WorkPrecision, EventTimesConvergeAsRtolTightens) {
-  for (Integrator integ : {Integrator::dopri5, Integrator::rosenbrock4_eigen}) {
+  for (Integrator integ :
+       {Integrator::dopri5, Integrator::rosenbrock4_eigen, Integrator::rodas5p}) {
     const Result ref = run(integ, 1e-11, 1e-13);
     const Result loose = run(integ, 1e-6, 1e-8);
     const Result tight = run(integ, 1e-9, 1e-11);
@@ -81,8 +83,37 @@ TEST(WorkPrecision, EventTimesConvergeAsRtolTightens) {
   }
 }
 
+// The accuracy target, at the default settings (Params{} = configs/paper.yaml): every
+// summary key within 1e-6 relative of a run at rtol 1e-12.
+TEST(WorkPrecision, DefaultIsWithinOnePpmOfATightRun) {
+  const Result ref = run(Integrator::rodas5p, 1e-12, 1e-14);
+  const Result def = simulate(Params{});
+  ASSERT_EQ(ref.status, Status::ok);
+  ASSERT_EQ(def.status, Status::ok);
+  for (const Expected& e : kPaper)
+    EXPECT_LT(rel(def.summary.*e.field, ref.summary.*e.field), 1e-6) << e.name;
+}
+
+// W integrates |P| (24), which has kinks where a drive power changes sign: a step across one would
+// make W's error O(h²) there. The run restarts at each sign change, and W then converges like the
+// states: at rtol 1e-8 within 3e-9 of the rtol 1e-12 run (without the restarts: 1.1e-7 for
+// rodas5p, 7e-9 for rosenbrock4_eigen), and tighter than at rtol 1e-6.
+TEST(WorkPrecision, EnergyConvergesAcrossSignChangesOfThePower) {
+  const Result ref = run(Integrator::rodas5p, 1e-12, 1e-14);
+  ASSERT_EQ(ref.status, Status::ok);
+  for (Integrator integ : {Integrator::rosenbrock4_eigen, Integrator::rodas5p}) {
+    const Result loose = run(integ, 1e-6, 1e-8), tight = run(integ, 1e-8, 1e-10);
+    ASSERT_EQ(tight.status, Status::ok);
+    const double e_loose = rel(loose.summary.W_total, ref.summary.W_total);
+    const double e_tight = rel(tight.summary.W_total, ref.summary.W_total);
+    EXPECT_LT(e_tight, 3e-9) << "integrator " << static_cast<int>(integ);
+    EXPECT_GT(e_loose, e_tight) << "integrator " << static_cast<int>(integ);
+  }
+}
+
 TEST(WorkPrecision, SameParamsGiveABitwiseIdenticalSummary) {
-  for (Integrator integ : {Integrator::dopri5, Integrator::rosenbrock4_eigen}) {
+  for (Integrator integ :
+       {Integrator::dopri5, Integrator::rosenbrock4_eigen, Integrator::rodas5p}) {
     const Result a = run(integ, 1e-7, 1e-9), b = run(integ, 1e-7, 1e-9);
     ASSERT_EQ(a.status, Status::ok);
     for (double Summary::*f :
