@@ -66,7 +66,8 @@ int main(int argc, char** argv) {
   const std::vector<Integ> integs = {{"dopri5", Integrator::dopri5},
                                      {"bulirsch_stoer", Integrator::bulirsch_stoer},
                                      {"rosenbrock4", Integrator::rosenbrock4},
-                                     {"rosenbrock4_eigen", Integrator::rosenbrock4_eigen}};
+                                     {"rosenbrock4_eigen", Integrator::rosenbrock4_eigen},
+                                     {"rodas5p", Integrator::rodas5p}};
   std::FILE* f = std::fopen(out == "-" ? "/dev/null" : out.c_str(), "w");
   if (!f) {
     std::perror(out.c_str());

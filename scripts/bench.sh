@@ -26,7 +26,7 @@ row() { printf '| %-44s | %14s |\n' "$1" "$2"; }
 fmt() { awk -F, -v n="$1" '$1 == n { printf "%.1f %s", $2, $3 }' "$tmp/gb.csv"; }
 
 { gb bench_dynamics 'BM_rhs|BM_impact|BM_fast|BM_5x5|BM_evaluate'
-  gb bench_jump 'BM_jump/(dopri5|rosenbrock4_eigen)_(default|default_sink|rtol1e_10)$'; } >"$tmp/gb.csv"
+  gb bench_jump 'BM_jump/(dopri5|rosenbrock4_eigen|rodas5p)_(default|default_sink|rtol1e_10)$'; } >"$tmp/gb.csv"
 
 # CLI end to end: hyperfine if installed, else a loop timed with date +%s%N (median of runs).
 cli() {  # label, extra args
@@ -55,8 +55,10 @@ row "impact map touchdown_impact"          "$(fmt BM_impact)"
 row "evaluate (full Sample)"               "$(fmt BM_evaluate/support)"
 row "jump, dopri5, rtol 1e-7 (config's tol)" "$(fmt BM_jump/dopri5_default)"
 row "jump, dopri5, rtol 1e-10"             "$(fmt BM_jump/dopri5_rtol1e_10)"
-row "jump, rosenbrock4_eigen, rtol 1e-7 (default)" "$(fmt BM_jump/rosenbrock4_eigen_default)"
-row "  the same, 1 kHz rows evaluated"     "$(fmt BM_jump/rosenbrock4_eigen_default_sink)"
+row "jump, rodas5p, rtol 1e-7 (default)"  "$(fmt BM_jump/rodas5p_default)"
+row "  the same, 1 kHz rows evaluated"     "$(fmt BM_jump/rodas5p_default_sink)"
+row "jump, rodas5p, rtol 1e-10"            "$(fmt BM_jump/rodas5p_rtol1e_10)"
+row "jump, rosenbrock4_eigen, rtol 1e-7"   "$(fmt BM_jump/rosenbrock4_eigen_default)"
 row "jump, rosenbrock4_eigen, rtol 1e-10"  "$(fmt BM_jump/rosenbrock4_eigen_rtol1e_10)"
 row "CLI jumpsim run paper.yaml"           "$(cli with_csv)"
 row "CLI jumpsim run paper.yaml --no-timeseries" "$(cli no_csv --no-timeseries)"

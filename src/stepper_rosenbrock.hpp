@@ -283,7 +283,7 @@ class RosenbrockFixed {
       inv_c = 1.0 / cc;
       structured = use_structure;
       if (structured) {
-        MatR M;
+        MatR M = MatR::Zero();
         for (int j = 0; j < NQ; ++j) {
           const bool ej = Jm(j, NQ + j) == 1.0;
           e[j] = ej;
@@ -383,7 +383,7 @@ class RosenbrockFixed {
     const Linear& lu = lin_;
     const double inv_dt = 1.0 / dt;
     std::array<V, S>& g = g_;
-    V f, xt, r;
+    V f, r, xt = x_;  // (set at stage 1 whatever its A row; initialised for the compiler)
     g[0] = lu.solve(f0);
     for (int i = 1; i < S; ++i) {
       if (kChained[i]) {

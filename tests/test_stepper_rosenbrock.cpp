@@ -11,13 +11,7 @@
 #include <string>
 #include <type_traits>
 
-// GCC 12 at -O3 reports two false -Wmaybe-uninitialized in the header's instantiations here (N = 3:
-// `xt` in try_step, assigned on every path; NQ = 0: the reduced-path `M` in Linear::factor, never
-// reached). Silenced around the include only, since src/ is not this file's to change.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include "stepper_rosenbrock.hpp"
-#pragma GCC diagnostic pop
 
 namespace jumpsim {
 namespace {
