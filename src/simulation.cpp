@@ -547,7 +547,11 @@ class Runner {
       return solve_point(ctx_, xs, &tr).acc.R_y;
     };
     const double d = 1e-4 * (t1 - t0);
-    const double s0 = R_at(t0 + d) - R0, s1 = R1 - R_at(t1 - d);
+    // The slope at t0 matters only where the one at t1 says an extremum may lie inside: it is
+    // evaluated only then (R_y rises through most thrust steps).
+    const double s1 = R1 - R_at(t1 - d);
+    const bool need_s0 = (want_max && s1 < 0) || (want_min && s1 > 0);
+    const double s0 = need_s0 ? R_at(t0 + d) - R0 : 0.0;
     const double Rm = R_at(0.5 * (t0 + t1));
     const int bits = 40;
     if (want_max && ((s0 > 0 && s1 < 0) || Rm > std::max(R0, R1))) {

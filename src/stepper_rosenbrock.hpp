@@ -409,7 +409,8 @@ class RosenbrockFixed {
     }
     err = std::sqrt(err / N);
     constexpr double safe = 0.9, fac1 = 5.0, fac2 = 1.0 / 6.0;
-    double fac = std::max(fac2, std::min(fac1, root(err) / safe));
+    const double root_err = root(err);
+    double fac = std::max(fac2, std::min(fac1, root_err / safe));
     double dt_new = dt / fac;
     // As odeint's controller: `err > 1` rejects, so a NaN error is accepted and the caller sees
     // the non-finite state (rejecting it would shrink dt until the step-adjustment limit).
@@ -421,13 +422,15 @@ class RosenbrockFixed {
     if (first_step_) {
       first_step_ = false;
     } else {
-      double fac_pred = (dt_old_ / dt) * root(err * err / err_old_) / safe;
+      // root(err² / err_old) from the two roots: one pow per try instead of two.
+      double fac_pred = (dt_old_ / dt) * (root_err * root_err / root_err_old_) / safe;
       fac_pred = std::max(fac2, std::min(fac1, fac_pred));
       fac = std::max(fac, fac_pred);
       dt_new = dt / fac;
     }
     dt_old_ = dt;
     err_old_ = std::max(0.01, err);
+    root_err_old_ = err_old_ == err ? root_err : root(err_old_);
     if (last_rejected_) dt_new = std::min(dt_new, dt);
     t_ += dt;
     dt_ = max_dt_ > 0 ? std::min(max_dt_, dt_new) : dt_new;
@@ -462,7 +465,7 @@ class RosenbrockFixed {
   std::array<V, S> g_{};           // stage increments of the last try (the accepted step's)
   mutable std::array<V, NH> K_{};  // dense-output vectors K_k = Σ_j H_kj g_j, from g_
   mutable bool K_ready_ = false;
-  double t_ = 0, t_old_ = 0, dt_ = 0, dt_old_ = 0, err_old_ = 1;
+  double t_ = 0, t_old_ = 0, dt_ = 0, dt_old_ = 0, err_old_ = 1, root_err_old_ = 1;
   bool first_step_ = true, last_rejected_ = false, structured_ = false;
   bool forced_ = false;  // step_to: accept whatever the error
   Linear lin_;
