@@ -29,7 +29,7 @@ const JumpRun& paper_run() {
 }
 
 // The invariants are checked on a tightly integrated run: at the default tolerance they hold only
-// to the integration error (e.g. x_G ~ 3e-8 m at rtol 1e-7), which would hide nothing but proves
+// to the integration error (e.g. x_G ~ 9e-8 m at rtol 1e-7), which would hide nothing but proves
 // less.
 const JumpRun& tight_run() {
   static const JumpRun r = [] {
