@@ -188,10 +188,9 @@ void state_derivative(const PhaseContext& ctx, const State& x, State& dxdt) {
 
 namespace {
 
-// evaluate() with tr = trig_of(x's α) given.
-Sample evaluate_with(const PhaseContext& ctx, double t, const State& x, const Trig& tr) {
+// evaluate() with pt = solve_point(ctx, x) given.
+Sample sample_of_point(const PhaseContext& ctx, double t, const State& x, const Point& pt) {
   const Model& m = *ctx.model;
-  const Point pt = solve_point(ctx, x, &tr);
   Sample s;
   s.t = t;
   s.phase = ctx.phase;
@@ -220,6 +219,11 @@ Sample evaluate_with(const PhaseContext& ctx, double t, const State& x, const Tr
   s.P_c = pt.Gamma_c_act * pt.dphi_c;
   s.H_G = angular_momentum_about_com(m, pt.tr, s.q, s.qd);
   return s;
+}
+
+// evaluate() with tr = trig_of(x's α) given.
+Sample evaluate_with(const PhaseContext& ctx, double t, const State& x, const Trig& tr) {
+  return sample_of_point(ctx, t, x, solve_point(ctx, x, &tr));
 }
 
 }  // namespace
@@ -301,6 +305,8 @@ std::vector<Guard> active_guards(const PhaseContext& ctx) {
   g.push_back(Guard::hip_power_sign);
   return g;
 }
+
+double sign_of(double v) { return v > 0.0 ? 1.0 : v < 0.0 ? -1.0 : 0.0; }
 
 bool is_power_guard(Guard g) { return g == Guard::knee_power_sign || g == Guard::hip_power_sign; }
 
@@ -448,22 +454,21 @@ class Runner {
 
   Sample current_sample() { return evaluate(ctx_, last_t_, last_x_); }
 
-  // dt0: the first step to try; 0 for restart_dt_ (after a switch of the dynamics).
-  void restart(const State& x, double t, double dt0 = 0.0) {
+  // dt0: the first step to try; 0 for restart_dt_ (after a switch of the dynamics). Returns the
+  // point at x (the guards' start values come from it).
+  Point restart(const State& x, double t, double dt0 = 0.0) {
     last_x_ = x;
     last_t_ = t;
     guards_ = active_guards(ctx_);
     const Point pt = solve_point(ctx_, x);
     for (Guard g : guards_) {
       const int gi = static_cast<int>(g);
-      if (is_power_guard(g)) {
-        const double P = drive_power_of(g, pt);
-        power_sign_[gi] = P > 0.0 ? 1.0 : P < 0.0 ? -1.0 : 0.0;
-      }
+      if (is_power_guard(g)) power_sign_[gi] = sign_of(drive_power_of(g, pt));
       g0_[gi] = guard_value(g, ctx_, x, &pt, power_sign_[gi]);
     }
     system_.has_cached = false;  // the phase (and so f) may have changed
     stepper_.initialize(x, t, dt0 > 0.0 ? dt0 : restart_dt_);
+    return pt;
   }
 
   void emit(const Sample& s) {
@@ -587,6 +592,44 @@ class Runner {
     return s;
   }
 
+  // The state xe at the event (or the end) located at te in the step (t0, t1]; returns its time.
+  // The implicit steppers step from t0 to the event: the state there, where the next phase starts
+  // from, then has the accuracy of a step rather than that of the dense output. The event was
+  // located on the dense output, so the guard at the stepped state is off zero by the dense
+  // output's error; one Newton step on G(t) = g(x(t)), x(t) the state of one step from t0 to t
+  // (the slope from the new dense output), puts the event on the steps' trajectory. Not for the
+  // power kinks, whose place only needs to be close. The odeint steppers take the dense output's
+  // state.
+  double state_at_event(std::optional<Guard> fired, double t0, double t1, double te, State& xe) {
+    if constexpr (requires { stepper_.step_to(std::ref(system_), te); }) {
+      te = step_to_event(fired, t0, t1, te);
+      xe = stepper_.current_state();
+    } else {
+      stepper_.calc_state(te, xe);
+    }
+    return te;
+  }
+
+  // state_at_event for the implicit steppers: leaves the stepper at the event, returns its time.
+  double step_to_event(std::optional<Guard> fired, double t0, double t1, double te) {
+    if (!(te < t1)) return te;
+    stepper_.step_to(std::ref(system_), te);
+    if (!fired || is_power_guard(*fired)) return te;
+    const Guard g = *fired;
+    const double sign = power_sign_[static_cast<int>(g)];
+    const double G = guard_value(g, ctx_, stepper_.current_state(), nullptr, sign);
+    const double d = 1e-3 * (te - t0);
+    State xs;
+    stepper_.calc_state(te - d, xs);
+    const double slope = (G - guard_value(g, ctx_, xs, nullptr, sign)) / d;
+    const double tn = te - G / slope;
+    if (G != 0.0 && std::isfinite(tn) && tn > t0 && tn <= t1) {
+      stepper_.step_to(std::ref(system_), tn);
+      return tn;
+    }
+    return te;
+  }
+
   void handle_step(double t0, double t1) {
     const SimOptions& o = params_.sim;
     const State x1 = stepper_.current_state();
@@ -637,7 +680,7 @@ class Runner {
         // A power that was zero at the restart is oriented by its first non-zero value.
         if (is_power_guard(g) && power_sign_[gi] == 0.0) {
           const double P = drive_power_of(g, pt1);
-          power_sign_[gi] = P > 0.0 ? 1.0 : P < 0.0 ? -1.0 : 0.0;
+          power_sign_[gi] = sign_of(P);
           g0_[gi] = std::abs(P);
         }
       }
@@ -649,38 +692,11 @@ class Runner {
       return;
     }
 
-    double te = hits_end ? o.t_end : t_fire;
     State xe;
-    if constexpr (requires { stepper_.step_to(std::ref(system_), te); }) {
-      // The implicit steppers step from t0 to the event: the state there, where the next phase
-      // starts from, then has the accuracy of a step rather than that of the dense output.
-      if (te < t1) {
-        stepper_.step_to(std::ref(system_), te);
-        // The event was located on the dense output, so the guard at the stepped state is off
-        // zero by the dense output's error. One Newton step on G(t) = g(x(t)), x(t) the state of
-        // one step from t0 to t (the slope from the new dense output), puts the event on the
-        // steps' trajectory. Not for the power kinks, whose place only needs to be close.
-        if (fired && !is_power_guard(*fired)) {
-          const Guard g = *fired;
-          const double sign = power_sign_[static_cast<int>(g)];
-          const double G = guard_value(g, ctx_, stepper_.current_state(), nullptr, sign);
-          const double d = 1e-3 * (te - t0);
-          stepper_.calc_state(te - d, xs);
-          const double slope = (G - guard_value(g, ctx_, xs, nullptr, sign)) / d;
-          const double tn = te - G / slope;
-          if (G != 0.0 && std::isfinite(tn) && tn > t0 && tn <= t1) {
-            stepper_.step_to(std::ref(system_), tn);
-            te = tn;
-          }
-        }
-      }
-      xe = stepper_.current_state();
-    } else {
-      stepper_.calc_state(te, xe);
-    }
+    const double te = state_at_event(fired, t0, t1, hits_end ? o.t_end : t_fire, xe);
     emit_samples_until(te, false);
-    const Sample se = evaluate(ctx_, te, xe);
     const Point pte = solve_point(ctx_, xe);
+    const Sample se = sample_of_point(ctx_, te, xe, pte);
     // The part of the step up to the event can hold an extremum of R_y too (the thrust's peak
     // lies in the take-off step when the steps are long).
     if (ctx_.phase == Phase::thrust || ctx_.phase == Phase::straighten)
@@ -770,9 +786,9 @@ class Runner {
         // the new orientation is set rather than read (the guard waits until it is clear of zero).
         const int gi = static_cast<int>(g);
         const double flipped = -power_sign_[gi];
-        restart(x, t, last_dt_);
+        const Point pt = restart(x, t, last_dt_);
         power_sign_[gi] = flipped;
-        g0_[gi] = guard_value(g, ctx_, x, nullptr, flipped);
+        g0_[gi] = flipped * drive_power_of(g, pt);
         return;
       }
       case Guard::foot_apex: {

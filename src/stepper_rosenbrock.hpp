@@ -187,7 +187,7 @@ class RosenbrockFixed {
       if (fails > 500) throw std::runtime_error("rosenbrock4: step size adjustment failed");
       if (max_dt_ > 0 && dt_ > max_dt_) dt_ = max_dt_;
       const double dt = dt_;
-      if (try_step(s, f0_, J0_, dt, xnew, xerr)) break;
+      if (try_step(s, f0_, J0_, dt, false, xnew, xerr)) break;
     }
     x_ = xnew;
     V::Map(current_.data()) = x_;
@@ -220,9 +220,7 @@ class RosenbrockFixed {
     x_ = x_old_;
     t_ = t_old_;
     V xnew, xerr;
-    forced_ = true;
-    try_step(s, f0_, J0_, t - t_old_, xnew, xerr);  // f and J at x_old: the last step's
-    forced_ = false;
+    try_step(s, f0_, J0_, t - t_old_, true, xnew, xerr);  // f and J at x_old: the last step's
     t_ = t;
     x_ = xnew;
     V::Map(current_.data()) = x_;
@@ -375,8 +373,9 @@ class RosenbrockFixed {
   };
 
   // One try of size dt from x_; on success advances t_, sets the next dt_ and the dense output.
+  // forced: accepted whatever its error (step_to).
   template <class System>
-  bool try_step(System& s, const V& f0, const RowMat& J, double dt, V& xnew, V& xerr) {
+  bool try_step(System& s, const V& f0, const RowMat& J, double dt, bool forced, V& xnew, V& xerr) {
     using T = Tableau;
     // The system is autonomous: ∂f/∂t = 0, so the d_i h ∂f/∂t terms vanish.
     lin_.factor(J, 1.0 / (T::gamma * dt), structured_);
@@ -414,7 +413,7 @@ class RosenbrockFixed {
     double dt_new = dt / fac;
     // As odeint's controller: `err > 1` rejects, so a NaN error is accepted and the caller sees
     // the non-finite state (rejecting it would shrink dt until the step-adjustment limit).
-    if (err > 1.0 && !forced_) {
+    if (err > 1.0 && !forced) {
       dt_ = dt_new;
       last_rejected_ = true;
       return false;
@@ -467,7 +466,6 @@ class RosenbrockFixed {
   mutable bool K_ready_ = false;
   double t_ = 0, t_old_ = 0, dt_ = 0, dt_old_ = 0, err_old_ = 1, root_err_old_ = 1;
   bool first_step_ = true, last_rejected_ = false, structured_ = false;
-  bool forced_ = false;  // step_to: accept whatever the error
   Linear lin_;
   Vector current_{};
 };
