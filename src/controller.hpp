@@ -18,11 +18,13 @@ struct ControlParams {
   double touchdown_knee_angle = 2.53;              // φb^d from the apex to touchdown, rad
   double straight_knee_angle = 3.141592653589793;  // φb^d after take-off and touchdown, rad
   double torque_limit = 0.0;  // optional |Γb_act| limit outside the crouch, N·m (0 = off)
+  bool operator==(const ControlParams&) const = default;
 };
 
 struct SpringParams {
   double k_knee = 0.0;  // k_b^s of (22), N·m/rad
   double k_hip = 0.0;   // k_c^s of (22), N·m/rad
+  bool operator==(const SpringParams&) const = default;
 };
 
 // PD law (19): −k_p (φ − φ^d) − k_v φ̇, N·m.

@@ -63,7 +63,7 @@ Accel constrained_dynamics_5x5(const Model& m, Contact contact, const Vec5& q, c
 // The fast path's definitions, inline: a caller evaluating it in a loop (the stepper's stages, the
 // Jacobian's columns) keeps the posture in registers instead of storing and reloading it.
 
-inline Posture posture_of(const Model& m, Contact contact, const Trig& tr) {
+[[gnu::always_inline]] inline Posture posture_of(const Model& m, Contact contact, const Trig& tr) {
   // The entries of D and the coefficients of h from one sin/cos of each αi (the differences
   // αi − αj by the angle-sum identities). Same formulas as inertia_matrix and bias_vector in
   // model.cpp, which the 5×5 reference path uses and the tests compare against.

@@ -23,6 +23,7 @@ struct Link {
   double mass;     // m_i, kg
   double inertia;  // I_i about the link's centre of mass, kg·m²
   double com;      // s_i, distance of the centre of mass from the lower joint, m
+  bool operator==(const Link&) const = default;
 };
 
 // Physical parameters of the biped; defaults are the paper's Table 1.
@@ -31,6 +32,7 @@ struct Biped {
   Link shin{0.5, 9.2, 1.1, 0.18};      // link 1, ab (both shins together)
   Link thigh{0.41, 17.2, 0.51, 0.23};  // link 2, bc (both thighs together)
   Link trunk{0.84, 48.6, 3.91, 0.39};  // link 3, cd
+  bool operator==(const Biped&) const = default;
 };
 
 // Constants derived once from Biped; everything downstream takes a Model.

@@ -20,6 +20,7 @@
 #include "dynamics.hpp"
 #include "energy.hpp"
 #include "impact.hpp"
+#include "packed_stepper.hpp"
 #include "stepper_rosenbrock.hpp"
 
 namespace jumpsim {
@@ -135,15 +136,17 @@ void derivative(const PhaseContext& ctx, const State& x, State& dxdt, const Trig
 // have entries only in the α (0..2) and α̇ (5..7) columns, all analytic: constrained_dynamics_dalpha
 // and _dalphadot, the controller's gains and the springs. (Forward differences, used before, were
 // off by h / 2|α̇j| relatively in the α̇ columns — q̈ is quadratic in α̇ — and cost six evaluations.)
-void jacobian_at(const PhaseContext& ctx, const State& x, const Trig& tr0, double* J) {
+// (P0, pt), when given, are posture_of(x) and solve_point(ctx, x), already computed by the caller.
+void jacobian_at(const PhaseContext& ctx, const State& x, const Trig& tr0, double* J,
+                 const Posture* P0_given = nullptr, const Point* pt_given = nullptr) {
   const Model& m = *ctx.model;
   const Params& p = *ctx.params;
   std::fill(J, J + 121, 0.0);
   for (int i = 0; i < 3; ++i) J[11 * i + 5 + i] = 1.0;
   if (phase_contact(ctx.phase) == Contact::flight) J[11 * 4 + 9] = 1.0;
-  const Posture P0 = posture_of(m, phase_contact(ctx.phase), tr0);
+  const Posture P0 = P0_given ? *P0_given : posture_of(m, phase_contact(ctx.phase), tr0);
 
-  const Point pt = solve_point(ctx, x, tr0, P0);
+  const Point pt = pt_given ? *pt_given : solve_point(ctx, x, tr0, P0);
   const TorqueGains g =
       knee_actuator_gains(p.control, ctx.phase, ctx.floor_active, pt.phi_b, pt.dphi_b);
   // φb = π + α1 − α2 and φc = π + α2 − α3: their α-derivatives are ±1.
@@ -396,6 +399,29 @@ std::string describe_state(const Sample& s) {
   return buf;
 }
 
+}  // namespace
+
+// A run stopped where the crouch → thrust guard fired: the Runner's state just before it acts on
+// the guard. Only the crouch has been integrated, so none of it depends on the post-crouch
+// parameters; the stepper holds nothing either, since the switch restarts it.
+struct CrouchCheckpoint::Data {
+  Params params;
+  // Whether the run can be continued from the switch: not with bulirsch_stoer, whose choice of
+  // extrapolation order survives initialize (a continued run would not take the full run's steps).
+  bool resumable = true;
+  bool reached = false;  // false: the run ended in the crouch, and `result` is all of it
+  Result result;
+  double t = 0;  // the switch
+  State x{};
+  Sample before;  // the state there, in the crouch
+  bool floor_active = false;
+  double last_R_y = 0, prev_R_y = 0, last_row_t = 0, y_G0 = 0, phase_W0 = 0;
+  double max_power_res = 0, max_power = 0, last_dt = 0;
+  std::int64_t next_sample = 0, rhs_evals = 0;
+};
+
+namespace {
+
 // The hybrid loop, generic over odeint dense-output steppers.
 template <class Stepper>
 class Runner {
@@ -408,8 +434,10 @@ class Runner {
     ctx_ = PhaseContext{&model_, &params_, Phase::crouch, false};
   }
 
-  Result run() {
-    const SimOptions& o = params_.sim;
+  // The run from the rest state (18). With `crouch`, it stops at the crouch → thrust switch and
+  // leaves there what resume() needs, in *crouch; a run that ends before is returned whole.
+  Result run(CrouchCheckpoint::Data* crouch = nullptr) {
+    crouch_ = crouch;
     State x = initial_state();
     // The limiter is active from the start if the PD asks for less than the floor.
     const ControlParams& c = params_.control;
@@ -424,8 +452,42 @@ class Runner {
     observe(s0);
     phase_W0_ = 0.0;
     restart(x, t);
+    integrate([] {});
+    if (crouch_ && crouch_->reached) return std::move(result_);  // to be finished by resume()
+    finish_summary();
+    return std::move(result_);
+  }
 
+  // The run continued from a crouch checkpoint of the same crouch parameters: what run() would
+  // have done from the switch on.
+  Result resume(const CrouchCheckpoint::Data& c) {
+    result_ = c.result;
+    ctx_.phase = Phase::crouch;
+    ctx_.floor_active = c.floor_active;
+    last_x_ = c.x;
+    last_t_ = c.t;
+    last_R_y_ = c.last_R_y;
+    prev_R_y_ = c.prev_R_y;
+    last_row_t_ = c.last_row_t;
+    next_sample_ = c.next_sample;
+    rhs_evals_ = c.rhs_evals;
+    y_G0_ = c.y_G0;
+    phase_W0_ = c.phase_W0;
+    max_power_res_ = c.max_power_res;
+    max_power_ = c.max_power;
+    last_dt_ = c.last_dt;
+    integrate([&] { on_guard(Guard::thrust_switch, c.t, c.x, c.before); });
+    finish_summary();
+    return std::move(result_);
+  }
+
+ private:
+  // Steps until the run ends, after `first` (which may act on a guard).
+  template <class First>
+  void integrate(First first) {
+    const SimOptions& o = params_.sim;
     try {
+      first();
       while (result_.status == Status::ok && !done_) {
         if (sum().steps >= o.max_steps) {
           fail(Status::step_limit, "step-count limit (simulation.max_steps) exceeded",
@@ -445,11 +507,8 @@ class Runner {
       // odeint gives up when the step size cannot be adjusted (step_adjustment_error).
       fail(Status::step_limit, std::string("integrator failure: ") + e.what(), current_sample());
     }
-    finish_summary();
-    return std::move(result_);
   }
 
- private:
   Summary& sum() { return result_.summary; }
 
   Sample current_sample() { return evaluate(ctx_, last_t_, last_x_); }
@@ -466,7 +525,7 @@ class Runner {
       if (is_power_guard(g)) power_sign_[gi] = sign_of(drive_power_of(g, pt));
       g0_[gi] = guard_value(g, ctx_, x, &pt, power_sign_[gi]);
     }
-    system_.has_cached = false;  // the phase (and so f) may have changed
+    system_.has_cached = system_.has_point = false;  // the phase (and so f) may have changed
     stepper_.initialize(x, t, dt0 > 0.0 ? dt0 : restart_dt_);
     return pt;
   }
@@ -640,12 +699,15 @@ class Runner {
     double t_fire = std::numeric_limits<double>::infinity();
     std::array<double, kGuardCount> g1{};
     State xs;
-    const Point pt1 = solve_point(ctx_, x1);
-    // f(x1) is the next step's f(x0): the stepper's rhs call there returns it from the cache.
+    // f(x1) is the next step's f(x0): the stepper's rhs and Jacobian calls there take it, the
+    // posture and the point from the cache.
     system_.cached_x = x1;
+    system_.cached_tr = trig_of(q_of(x1));
+    system_.cached_posture = posture_of(model_, phase_contact(ctx_.phase), system_.cached_tr);
+    system_.cached_point = solve_point(ctx_, x1, system_.cached_tr, system_.cached_posture);
+    const Point& pt1 = system_.cached_point;
     derivative_of_point(ctx_, x1, pt1, system_.cached_f);
-    system_.cached_tr = pt1.tr;
-    system_.has_cached = true;
+    system_.has_cached = system_.has_point = true;
     for (Guard g : guards_) {
       const int gi = static_cast<int>(g);
       g1[gi] = guard_value(g, ctx_, x1, &pt1, power_sign_[gi]);
@@ -755,6 +817,10 @@ class Runner {
         return;
       }
       case Guard::thrust_switch:
+        if (crouch_) {
+          capture(t, x, s);
+          return;
+        }
         m.thrust_start = t;
         switch_phase("thrust_start", t, Phase::thrust, s, x);
         return;
@@ -841,6 +907,27 @@ class Runner {
     }
   }
 
+  // Stops the run here, at the crouch → thrust switch, into *crouch_.
+  void capture(double t, const State& x, const Sample& s) {
+    CrouchCheckpoint::Data& c = *crouch_;
+    c.reached = true;
+    c.t = t;
+    c.x = x;
+    c.before = s;
+    c.floor_active = ctx_.floor_active;
+    c.last_R_y = last_R_y_;
+    c.prev_R_y = prev_R_y_;
+    c.last_row_t = last_row_t_;
+    c.next_sample = next_sample_;
+    c.rhs_evals = rhs_evals_;
+    c.y_G0 = y_G0_;
+    c.phase_W0 = phase_W0_;
+    c.max_power_res = max_power_res_;
+    c.max_power = max_power_;
+    c.last_dt = last_dt_;
+    done_ = true;
+  }
+
   void end_run(double t, const Sample& s) {
     Summary& m = sum();
     m.end = t;
@@ -915,6 +1002,10 @@ class Runner {
     State cached_x{}, cached_f{};
     Trig cached_tr{};
     bool has_cached = false;
+    // The posture and point at cached_x, when handle_step formed them (the Jacobian reuses them).
+    Posture cached_posture{};
+    Point cached_point{};
+    bool has_point = false;
     // Bitwise equality, entry by entry: a stage point differs from the step start in its first
     // entries, so this usually stops at once (a memcmp call cost 4 % of a jump).
     bool is_cached(const double* xp) const {
@@ -953,6 +1044,10 @@ class Runner {
     void jacobian(const double* xp, const double* /*f0*/, double* J) {
       State x;
       std::copy(xp, xp + x.size(), x.begin());
+      if (is_cached(xp) && has_point) {
+        jacobian_at(self->ctx_, x, cached_tr, J, &cached_posture, &cached_point);
+        return;
+      }
       const Trig tr0 = is_cached(xp) ? cached_tr : trig_of(q_of(x));
       ++self->rhs_evals_;  // the point itself (the Jacobian's entries are formulas at it)
       jacobian_at(self->ctx_, x, tr0, J);
@@ -982,41 +1077,88 @@ class Runner {
   double restart_dt_ = 1e-5;
   double last_dt_ = 0.0;  // size of the last accepted step, s
   bool done_ = false;
+  CrouchCheckpoint::Data* crouch_ = nullptr;  // where run() stops at the thrust switch, if set
 };
 
-}  // namespace
+// The entries of State the implicit steppers integrate: α1..α3, y, their rates and W, read by
+// them as (positions[4], velocities[4], W). x and ẋ are 0 in every phase (touchdown_impact gives
+// ẋ⁺ = 0 too), so Packed holds them.
+constexpr std::size_t kStateSize = std::tuple_size_v<State>;
+constexpr std::array<int, 9> kMoving = {0, 1, 2, 4, 5, 6, 7, 9, 10};
 
-Result simulate(const Params& params, const SampleSink& sink) {
+// Calls f(runner) with the Runner of params.sim.integrator.
+template <class F>
+Result with_runner(const Params& params, const SampleSink& sink, F f) {
   namespace odeint = boost::numeric::odeint;
   const SimOptions& o = params.sim;
   switch (o.integrator) {
     case Integrator::bulirsch_stoer: {
       using Stepper = odeint::bulirsch_stoer_dense_out<State>;
       Runner<Stepper> r(params, Stepper(o.atol, o.rtol, 1.0, 1.0, o.max_step), sink);
-      return r.run();
+      return f(r);
     }
     case Integrator::rosenbrock4: {
       Runner<Rosenbrock4Stepper> r(params, Rosenbrock4Stepper(o.atol, o.rtol, o.max_step), sink);
-      return r.run();
+      return f(r);
     }
     case Integrator::rosenbrock4_eigen: {
-      using Stepper = Rosenbrock4Fixed<std::tuple_size_v<State>, 5>;  // (q[5], q̇[5], W)
-      Runner<Stepper> r(params, Stepper(o.atol, o.rtol, o.max_step), sink);
-      return r.run();
+      using Stepper = Packed<Rosenbrock4Fixed<9, 4>, kStateSize, kMoving>;
+      Runner<Stepper> r(params, Stepper(o.atol, o.rtol, o.max_step, kStateSize), sink);
+      return f(r);
     }
     case Integrator::rodas5p: {
-      using Stepper = Rodas5PFixed<std::tuple_size_v<State>, 5>;
-      Runner<Stepper> r(params, Stepper(o.atol, o.rtol, o.max_step), sink);
-      return r.run();
+      using Stepper = Packed<Rodas5PFixed<9, 4>, kStateSize, kMoving>;
+      Runner<Stepper> r(params, Stepper(o.atol, o.rtol, o.max_step, kStateSize), sink);
+      return f(r);
     }
     case Integrator::dopri5:
     default: {
       auto stepper = odeint::make_dense_output(o.atol, o.rtol, o.max_step,
                                                odeint::runge_kutta_dopri5<State>());
       Runner<decltype(stepper)> r(params, stepper, sink);
-      return r.run();
+      return f(r);
     }
   }
+}
+
+// params with its post-crouch fields taken from `from`.
+Params with_post_crouch_of(Params params, const Params& from) {
+  params.control.thrust_torque = from.control.thrust_torque;
+  params.control.touchdown_knee_angle = from.control.touchdown_knee_angle;
+  params.control.straight_knee_angle = from.control.straight_knee_angle;
+  params.control.torque_limit = from.control.torque_limit;
+  params.sim.contact = from.sim.contact;
+  return params;
+}
+
+}  // namespace
+
+Result simulate(const Params& params, const SampleSink& sink) {
+  return with_runner(params, sink, [](auto& r) { return r.run(); });
+}
+
+const Params& CrouchCheckpoint::params() const { return data_->params; }
+
+// (+0 and −0 compare equal here; they give the same crouch, since a parameter enters it only
+// through products and sums with non-zero terms.)
+bool shares_crouch(const Params& a, const Params& b) { return with_post_crouch_of(a, b) == b; }
+
+CrouchCheckpoint run_crouch(const Params& params) {
+  auto d = std::make_shared<CrouchCheckpoint::Data>();
+  d->params = params;
+  d->resumable = params.sim.integrator != Integrator::bulirsch_stoer;
+  if (d->resumable) d->result = with_runner(params, {}, [&](auto& r) { return r.run(d.get()); });
+  return CrouchCheckpoint(std::move(d));
+}
+
+Result simulate(const Params& params, const CrouchCheckpoint& crouch) {
+  if (!shares_crouch(params, crouch.params()))
+    throw std::invalid_argument(
+        "simulate: the crouch checkpoint was run with other crouch parameters");
+  const CrouchCheckpoint::Data& c = crouch.data();
+  if (!c.resumable) return simulate(params);
+  if (!c.reached) return c.result;
+  return with_runner(params, {}, [&](auto& r) { return r.resume(c); });
 }
 
 }  // namespace jumpsim

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,7 @@ struct SimOptions {
   double event_tol = 1.0e-12;        // width of the bracket that locates an event, s
   std::int64_t max_steps = 2000000;  // step-count limit (odeint max_step_checker semantics)
   ContactModel contact = ContactModel::bilateral;
+  bool operator==(const SimOptions&) const = default;
 };
 
 // Everything a run needs: constant for its whole duration.
@@ -46,6 +48,7 @@ struct Params {
   ControlParams control;
   SpringParams springs;
   SimOptions sim;
+  bool operator==(const Params&) const = default;
 };
 
 // odeint state: q (0..4), q̇ (5..9), W (10).
@@ -138,6 +141,29 @@ using SampleSink = std::function<void(const Sample&)>;
 
 // Runs the jump from the rest state (18). `sink` may be empty (sweeps keep no time series).
 Result simulate(const Params& params, const SampleSink& sink = {});
+
+// The run up to the crouch → thrust switch, kept to be continued. Nothing before the switch
+// depends on the parameters that act only after it (thrust_torque, touchdown_knee_angle,
+// straight_knee_angle, torque_limit, landing contact), so runs that differ only in those share
+// their crouch: a sweep over Γbp integrates it once instead of at every point (it is about 40 % of
+// a paper jump's work). Immutable; copies share one state, and threads may use it at once.
+class CrouchCheckpoint {
+ public:
+  const Params& params() const;  // the parameters it was run with
+  struct Data;                   // (simulation.cpp)
+  explicit CrouchCheckpoint(std::shared_ptr<const Data> d) : data_(std::move(d)) {}
+  const Data& data() const { return *data_; }
+
+ private:
+  std::shared_ptr<const Data> data_;
+};
+// Whether a and b have the same crouch: equal in every field but the post-crouch ones above.
+bool shares_crouch(const Params& a, const Params& b);
+// Runs the crouch of `params` (the whole run when it ends before the switch).
+CrouchCheckpoint run_crouch(const Params& params);
+// The run of `params` continued from `crouch`: the same Result as simulate(params), bit for bit.
+// Throws std::invalid_argument unless shares_crouch(params, crouch.params()).
+Result simulate(const Params& params, const CrouchCheckpoint& crouch);
 
 // Right-hand side pieces, exposed for tests and benchmarks.
 struct PhaseContext {

@@ -162,8 +162,11 @@ class RosenbrockFixed {
  public:
   using Vector = std::array<double, N>;
 
-  RosenbrockFixed(double atol, double rtol, double max_dt)
-      : atol_(atol), rtol_(rtol), max_dt_(max_dt) {}
+  // norm_size: the number of entries the error norm's RMS is taken over, N by default; larger when
+  // the state is part of a bigger one whose other entries are held constant (Packed), so that the
+  // norm stays that of the whole state, with zero error in the held entries.
+  RosenbrockFixed(double atol, double rtol, double max_dt, int norm_size = N)
+      : atol_(atol), rtol_(rtol), max_dt_(max_dt), norm_size_(std::max(norm_size, N)) {}
 
   void initialize(const Vector& x, double t, double dt) {
     x_ = V::Map(x.data());
@@ -406,7 +409,7 @@ class RosenbrockFixed {
       const double sk = atol_ + rtol_ * std::max(std::abs(x_[i]), std::abs(xnew[i]));
       err += xerr[i] * xerr[i] / (sk * sk);
     }
-    err = std::sqrt(err / N);
+    err = std::sqrt(err / norm_size_);
     constexpr double safe = 0.9, fac1 = 5.0, fac2 = 1.0 / 6.0;
     const double root_err = root(err);
     double fac = std::max(fac2, std::min(fac1, root_err / safe));
@@ -458,6 +461,7 @@ class RosenbrockFixed {
   }
 
   double atol_, rtol_, max_dt_;
+  int norm_size_;
   V x_ = V::Zero(), x_old_ = V::Zero();
   V f0_ = V::Zero();  // f and ∂f/∂x at the last step's start, x_old_
   RowMat J0_ = RowMat::Zero();

@@ -8,6 +8,7 @@
 
 #include "csv_writer.hpp"
 #include "simulation.hpp"
+#include "summary_writer.hpp"
 
 namespace jumpsim {
 namespace {
@@ -439,6 +440,76 @@ TEST(Simulation, JacobianMatchesCentralDifferences) {
     }
   }
   EXPECT_GT(checked, 9 * entries / 10);  // the kinks skip only a few
+}
+
+// What a user sees of a run: summary.json and events.csv, whose numbers round trip.
+std::string outputs_of(const Result& r, const Params& p) {
+  return summary_json_text(r, p) + events_csv(r.events) + r.message;
+}
+
+TEST(CrouchCheckpoint, SharesTheCrouchOnlyAcrossPostCrouchParameters) {
+  const Params a;
+  Params b = a;
+  b.control.thrust_torque = 450;
+  b.control.touchdown_knee_angle = 2.4;
+  b.control.straight_knee_angle = 3.0;
+  b.control.torque_limit = 900;
+  b.sim.contact = ContactModel::unilateral;
+  EXPECT_TRUE(shares_crouch(b, a));
+  for (auto change : std::vector<void (*)(Params&)>{
+           [](Params& p) { p.control.kp = 30000; },
+           [](Params& p) { p.control.crouch_knee_angle = 2.3; },
+           [](Params& p) { p.control.crouch_torque_floor = -20; },
+           [](Params& p) { p.springs.k_knee = 50; }, [](Params& p) { p.springs.k_hip = 50; },
+           [](Params& p) { p.biped.trunk.mass = 50; }, [](Params& p) { p.sim.rtol = 1e-8; },
+           [](Params& p) { p.sim.integrator = Integrator::dopri5; },
+           [](Params& p) { p.sim.t_end = 1.0; }}) {
+    Params c = b;
+    change(c);
+    EXPECT_FALSE(shares_crouch(c, a));
+  }
+  const CrouchCheckpoint ck = run_crouch(a);
+  Params other = a;
+  other.springs.k_knee = 50;
+  EXPECT_THROW(simulate(other, ck), std::invalid_argument);
+}
+
+// The run continued from a shared crouch is the run from rest, byte for byte in what it writes,
+// for every integrator and for post-crouch changes of each kind.
+TEST(CrouchCheckpoint, ContinuedRunIsTheFullRunByteForByte) {
+  for (Integrator integ : {Integrator::rodas5p, Integrator::rosenbrock4_eigen, Integrator::dopri5,
+                           Integrator::bulirsch_stoer, Integrator::rosenbrock4}) {
+    Params base;
+    base.sim.integrator = integ;
+    if (integ == Integrator::bulirsch_stoer || integ == Integrator::dopri5) base.sim.rtol = 1e-9;
+    const CrouchCheckpoint ck = run_crouch(base);
+    for (auto change : std::vector<void (*)(Params&)>{
+             [](Params&) {}, [](Params& p) { p.control.thrust_torque = 250; },
+             [](Params& p) { p.control.thrust_torque = 600; },
+             [](Params& p) { p.control.thrust_torque = 100; },  // no take-off
+             [](Params& p) { p.control.touchdown_knee_angle = 2.4; },
+             [](Params& p) { p.control.torque_limit = 700; },
+             [](Params& p) { p.sim.contact = ContactModel::unilateral; }}) {
+      Params p = base;
+      change(p);
+      const Result full = simulate(p), continued = simulate(p, ck);
+      EXPECT_TRUE(outputs_of(continued, p) == outputs_of(full, p))
+          << "integrator " << static_cast<int>(integ) << ", Gamma_bp " << p.control.thrust_torque;
+      EXPECT_EQ(continued.summary.steps, full.summary.steps);
+      EXPECT_EQ(continued.summary.rhs_evals, full.summary.rhs_evals);
+      EXPECT_EQ(continued.warnings, full.warnings);
+    }
+  }
+}
+
+// A crouch that never reaches the switch is the whole run: the checkpoint returns it.
+TEST(CrouchCheckpoint, RunThatEndsInTheCrouchIsReturnedWhole) {
+  Params p;
+  p.sim.t_end = 0.3;  // before the crouch converges
+  const CrouchCheckpoint ck = run_crouch(p);
+  const Result full = simulate(p), continued = simulate(p, ck);
+  EXPECT_EQ(full.status, Status::crouch_not_converged);
+  EXPECT_EQ(outputs_of(continued, p), outputs_of(full, p));
 }
 
 }  // namespace
