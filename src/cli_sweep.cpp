@@ -105,7 +105,8 @@ void write_json(const fs::path& dir, const std::string& name, const nlohmann::or
 
 // Evaluates one config key at a value: the run's Result, or nullopt with `why` when the value is
 // out of the key's range or the cross-key checks fail.
-std::optional<Result> run_at(const Params& base, const std::vector<std::string>& keys,
+std::optional<Result> run_at(CrouchCache& crouches, const Params& base,
+                             const std::vector<std::string>& keys,
                              const std::vector<double>& values, std::string& why) {
   Params p = base;
   try {
@@ -116,7 +117,7 @@ std::optional<Result> run_at(const Params& base, const std::vector<std::string>&
     why = e.what();
     return std::nullopt;
   }
-  return simulate(p);
+  return crouches.simulate(p);
 }
 
 std::string describe(const std::vector<std::string>& keys, const std::vector<double>& values) {
@@ -228,6 +229,7 @@ int do_sweep(const SweepOptions& o) {
 
   PoolOptions pool;
   pool.threads = o.threads;
+  CrouchCache crouches;  // the points of a Γbp (or landing) axis share one crouch
   const bool bar = !o.quiet && ::isatty(STDERR_FILENO);
   ResultsWriter writer(csv, header);
   const auto t0 = Clock::now();
@@ -245,7 +247,7 @@ int do_sweep(const SweepOptions& o) {
           return failed_outcome("invalid_config", e.what());
         }
         try {
-          return outcome_of(simulate(p));
+          return outcome_of(crouches.simulate(p));
         } catch (const std::exception& e) {
           return failed_outcome("error", std::string("simulate threw: ") + e.what());
         }
@@ -361,6 +363,7 @@ struct SolveCliOptions {
 
 int do_solve(const SolveCliOptions& o) {
   const Params base = load_config_file(o.config, o.sets);
+  CrouchCache crouches;
   const auto [metric, target] = parse_metric_target("--target", o.target);
   require_numeric_key("--vary", o.vary);
   RootOptions ro;
@@ -374,7 +377,7 @@ int do_solve(const SolveCliOptions& o) {
   std::string last_failure;
   auto f = [&](double x) -> double {
     std::string why;
-    const auto r = run_at(base, {o.vary}, {x}, why);
+    const auto r = run_at(crouches, base, {o.vary}, {x}, why);
     if (!r) {
       last_failure = fmt::format("{} = {}: {}", o.vary, x, why);
       return NAN;
@@ -389,7 +392,7 @@ int do_solve(const SolveCliOptions& o) {
   const double tol = o.tol > 0 ? o.tol : 1e-9 * std::max(std::abs(target), 1e-300);
   std::string why;
   std::optional<Result> at;
-  if (std::isfinite(rr.x)) at = run_at(base, {o.vary}, {rr.x}, why);
+  if (std::isfinite(rr.x)) at = run_at(crouches, base, {o.vary}, {rr.x}, why);
 
   if (!o.quiet) {
     std::cout << fmt::format("{} = {}\n", o.vary, rr.x);
@@ -441,6 +444,7 @@ struct OptimizeCliOptions {
 
 int do_optimize(const OptimizeCliOptions& o) {
   const Params base = load_config_file(o.config, o.sets);
+  CrouchCache crouches;
   const Metric& objective = require_metric("--minimize", o.minimize);
   std::vector<std::string> keys;
   std::vector<Interval> box;
@@ -499,7 +503,7 @@ int do_optimize(const OptimizeCliOptions& o) {
     ro.tol = 1e-7 * std::max(std::abs(constraint_value), 1e-300);
     auto g = [&](double y) -> double {
       std::string why;
-      const auto r = run_at(p, {o.adjust}, {y}, why);
+      const auto r = run_at(crouches, p, {o.adjust}, {y}, why);
       if (!r || r->status != Status::ok) {
         last_failure =
             fmt::format("{}, {} = {}: {}", describe(keys, x), o.adjust, y, r ? r->message : why);
@@ -527,7 +531,7 @@ int do_optimize(const OptimizeCliOptions& o) {
       vs.push_back(*y);
     }
     std::string why;
-    const auto r = run_at(base, ks, vs, why);
+    const auto r = run_at(crouches, base, ks, vs, why);
     if (!r || r->status != Status::ok) {
       last_failure = fmt::format("{}: {}", describe(ks, vs), r ? r->message : why);
       return NAN;
@@ -552,7 +556,7 @@ int do_optimize(const OptimizeCliOptions& o) {
       }
     }
     std::string why;
-    at = run_at(base, ks, vs, why);
+    at = run_at(crouches, base, ks, vs, why);
   }
   const char* method = keys.size() == 1 ? "Brent (Boost.Math brent_find_minima)"
                                         : "NLopt Subplex (LN_SBPLX, bounded)";

@@ -9,6 +9,7 @@
 #include <exception>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "metrics.hpp"
@@ -160,6 +161,31 @@ Grid parse_grid(const std::vector<std::string>& specs, std::size_t max_points) {
     g.axes.push_back(std::move(a));
   }
   return g;
+}
+
+Result CrouchCache::simulate(const Params& p) {
+  std::optional<CrouchCheckpoint> found;
+  {
+    std::lock_guard lk(mu_);
+    for (const CrouchCheckpoint& c : kept_)
+      if (shares_crouch(p, c.params())) {
+        found = c;
+        ++hits_;
+        break;
+      }
+  }
+  if (!found) {
+    found = run_crouch(p);  // outside the lock: other points go on meanwhile
+    std::lock_guard lk(mu_);
+    kept_.push_front(*found);
+    if (kept_.size() > capacity_) kept_.pop_back();
+  }
+  return jumpsim::simulate(p, *found);
+}
+
+std::size_t CrouchCache::hits() const {
+  std::lock_guard lk(mu_);
+  return hits_;
 }
 
 PointOutcome outcome_of(const Result& r) {

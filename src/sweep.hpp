@@ -4,7 +4,9 @@
 #pragma once
 
 #include <cstddef>
+#include <deque>
 #include <functional>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -56,6 +58,23 @@ struct Grid {
 // Parses every spec; a key given twice, or a grid of more than `max_points` points, throws
 // GridError.
 Grid parse_grid(const std::vector<std::string>& specs, std::size_t max_points = 1000000000);
+
+// The crouch checkpoints of a sweep's runs (simulation.hpp): a run whose crouch parameters match a
+// kept checkpoint continues from it, any other runs its crouch first and keeps it (the newest
+// `capacity`). simulate(p) returns what jumpsim::simulate(p) does, bit for bit; over Γbp, say,
+// every point after the first skips the crouch. Thread-safe.
+class CrouchCache {
+ public:
+  explicit CrouchCache(std::size_t capacity = 16) : capacity_(capacity) {}
+  Result simulate(const Params& p);
+  std::size_t hits() const;  // runs continued from a kept checkpoint
+
+ private:
+  mutable std::mutex mu_;
+  std::deque<CrouchCheckpoint> kept_;  // newest first
+  std::size_t capacity_;
+  std::size_t hits_ = 0;
+};
 
 // What a sweep keeps of one run: the status, the reason, and metrics() in their table order.
 struct PointOutcome {

@@ -3,8 +3,10 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <thread>
+#include <vector>
 
 #include "metrics.hpp"
 #include "sweep.hpp"
@@ -171,6 +173,62 @@ TEST(Sweep, OutcomeCarriesStatusMessageAndEveryMetric) {
   EXPECT_NE(o.status, "ok");
   EXPECT_FALSE(o.message.empty());
   EXPECT_EQ(o.metrics.size(), metrics().size());
+}
+
+// The summary fields a sweep row reports, compared bit for bit (NaN equal to NaN).
+bool same_outcome(const Result& a, const Result& b) {
+  const PointOutcome x = outcome_of(a), y = outcome_of(b);
+  if (x.status != y.status || x.message != y.message || x.metrics.size() != y.metrics.size())
+    return false;
+  for (std::size_t i = 0; i < x.metrics.size(); ++i)
+    if (std::memcmp(&x.metrics[i], &y.metrics[i], sizeof(double)) != 0) return false;
+  return true;
+}
+
+TEST(CrouchCache, PointsOfAThrustTorqueAxisShareOneCrouch) {
+  CrouchCache cache;
+  for (double G : {300.0, 250.0, 350.0, 280.0}) {
+    Params p;
+    p.control.thrust_torque = G;
+    EXPECT_TRUE(same_outcome(cache.simulate(p), simulate(p))) << G;
+  }
+  EXPECT_EQ(cache.hits(), 3u);
+}
+
+TEST(CrouchCache, PointsWithOtherCrouchesRunTheirOwn) {
+  CrouchCache cache(2);
+  for (double k : {0.0, 40.0, 80.0, 0.0}) {  // the last was evicted by capacity 2
+    Params p;
+    p.springs.k_knee = k;
+    EXPECT_TRUE(same_outcome(cache.simulate(p), simulate(p))) << k;
+  }
+  EXPECT_EQ(cache.hits(), 0u);
+  Params p;
+  p.springs.k_knee = 80.0;
+  p.control.thrust_torque = 320.0;
+  EXPECT_TRUE(same_outcome(cache.simulate(p), simulate(p)));
+  EXPECT_EQ(cache.hits(), 1u);
+}
+
+TEST(CrouchCache, ThreadsSharingItGetTheSameResults) {
+  CrouchCache cache;
+  std::vector<Result> got(8);
+  std::vector<std::thread> pool;
+  for (int w = 0; w < 2; ++w)
+    pool.emplace_back([&, w] {
+      for (int i = w; i < 8; i += 2) {
+        Params p;
+        p.control.thrust_torque = 260.0 + 10.0 * i;
+        got[static_cast<std::size_t>(i)] = cache.simulate(p);
+      }
+    });
+  for (auto& t : pool) t.join();
+  for (int i = 0; i < 8; ++i) {
+    Params p;
+    p.control.thrust_torque = 260.0 + 10.0 * i;
+    EXPECT_TRUE(same_outcome(got[static_cast<std::size_t>(i)], simulate(p))) << i;
+  }
+  EXPECT_GE(cache.hits(), 6u);  // at most one crouch per thread
 }
 
 }  // namespace
