@@ -79,4 +79,5 @@ if [[ -x bench/bench_sweep.sh ]]; then
   echo
   echo "sweep throughput (bench/bench_sweep.sh):"
   JUMPSIM="$root/$build/jumpsim" bench/bench_sweep.sh 1000 || echo "(bench_sweep.sh failed)"
+  AXIS=springs JUMPSIM="$root/$build/jumpsim" bench/bench_sweep.sh 1000 || echo "(bench_sweep.sh failed)"
 fi
