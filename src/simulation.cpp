@@ -401,6 +401,22 @@ std::string describe_state(const Sample& s) {
 
 }  // namespace
 
+// What the Runner carries from step to step besides its Result, phase and stepper: a crouch
+// checkpoint keeps it, and a continued run starts from it.
+struct RunProgress {
+  State last_x{};  // the last step end or event, and its time
+  double last_t = 0.0;
+  double last_R_y = 0.0;
+  double prev_R_y = 0.0;  // R_y at the step end before last_R_y's (margin of refine_R_y)
+  double last_row_t = -1.0;
+  std::int64_t next_sample = 0;
+  std::int64_t rhs_evals = 0;
+  double y_G0 = 0.0;
+  double phase_W0 = 0.0;
+  double max_power_res = 0.0, max_power = 0.0;
+  double last_dt = 0.0;  // size of the last accepted step, s
+};
+
 // A run stopped where the crouch → thrust guard fired: the Runner's state just before it acts on
 // the guard. Only the crouch has been integrated, so none of it depends on the post-crouch
 // parameters; the stepper holds nothing either, since the switch restarts it.
@@ -415,9 +431,7 @@ struct CrouchCheckpoint::Data {
   State x{};
   Sample before;  // the state there, in the crouch
   bool floor_active = false;
-  double last_R_y = 0, prev_R_y = 0, last_row_t = 0, y_G0 = 0, phase_W0 = 0;
-  double max_power_res = 0, max_power = 0, last_dt = 0;
-  std::int64_t next_sample = 0, rhs_evals = 0;
+  RunProgress progress;
 };
 
 namespace {
@@ -445,12 +459,12 @@ class Runner {
         pd_torque(c, knee_angle(q_of(x)), c.crouch_knee_angle, 0.0) < c.crouch_torque_floor;
     double t = 0.0;
     const Sample s0 = evaluate(ctx_, t, x);
-    y_G0_ = s0.G.y;
+    pr_.y_G0 = s0.G.y;
     sum().R_y_initial = s0.R_y;
     record_event("start", t, ctx_.phase, ctx_.phase, s0, s0);
     emit(s0);
     observe(s0);
-    phase_W0_ = 0.0;
+    pr_.phase_W0 = 0.0;
     restart(x, t);
     integrate([] {});
     if (crouch_ && crouch_->reached) return std::move(result_);  // to be finished by resume()
@@ -464,18 +478,7 @@ class Runner {
     result_ = c.result;
     ctx_.phase = Phase::crouch;
     ctx_.floor_active = c.floor_active;
-    last_x_ = c.x;
-    last_t_ = c.t;
-    last_R_y_ = c.last_R_y;
-    prev_R_y_ = c.prev_R_y;
-    last_row_t_ = c.last_row_t;
-    next_sample_ = c.next_sample;
-    rhs_evals_ = c.rhs_evals;
-    y_G0_ = c.y_G0;
-    phase_W0_ = c.phase_W0;
-    max_power_res_ = c.max_power_res;
-    max_power_ = c.max_power;
-    last_dt_ = c.last_dt;
+    pr_ = c.progress;
     integrate([&] { on_guard(Guard::thrust_switch, c.t, c.x, c.before); });
     finish_summary();
     return std::move(result_);
@@ -498,7 +501,7 @@ class Runner {
         ++sum().steps;
         const State& x1 = stepper_.current_state();
         if (!all_finite(x1)) {
-          fail(Status::non_finite, "non-finite state after a step", evaluate(ctx_, t0, last_x_));
+          fail(Status::non_finite, "non-finite state after a step", evaluate(ctx_, t0, pr_.last_x));
           break;
         }
         handle_step(t0, t1);
@@ -511,13 +514,13 @@ class Runner {
 
   Summary& sum() { return result_.summary; }
 
-  Sample current_sample() { return evaluate(ctx_, last_t_, last_x_); }
+  Sample current_sample() { return evaluate(ctx_, pr_.last_t, pr_.last_x); }
 
   // dt0: the first step to try; 0 for restart_dt_ (after a switch of the dynamics). Returns the
   // point at x (the guards' start values come from it).
   Point restart(const State& x, double t, double dt0 = 0.0) {
-    last_x_ = x;
-    last_t_ = t;
+    pr_.last_x = x;
+    pr_.last_t = t;
     guards_ = active_guards(ctx_);
     const Point pt = solve_point(ctx_, x);
     for (Guard g : guards_) {
@@ -532,7 +535,7 @@ class Runner {
 
   void emit(const Sample& s) {
     if (sink_) sink_(s);
-    last_row_t_ = s.t;
+    pr_.last_row_t = s.t;
   }
 
   // The rows at the sample times up to t_hi, from the dense output of the last step. With
@@ -543,10 +546,10 @@ class Runner {
     const double rate = params_.sim.sample_rate;
     State xs;
     for (;;) {
-      const double tk = static_cast<double>(next_sample_) / rate;
+      const double tk = static_cast<double>(pr_.next_sample) / rate;
       if (tk > t_hi || (!inclusive && tk >= t_hi)) break;
-      ++next_sample_;
-      if (tk <= last_row_t_) continue;
+      ++pr_.next_sample;
+      if (tk <= pr_.last_row_t) continue;
       stepper_.calc_state(tk, xs);
       emit(x1 ? evaluate_with(ctx_, tk, xs, trig_close_to(xs.data(), *x1, *tr1))
               : evaluate(ctx_, tk, xs));
@@ -556,7 +559,7 @@ class Runner {
   // Summary quantities observed at step ends, events and refined extrema.
   void observe(const Sample& s) {
     Summary& m = sum();
-    const double rise = s.G.y - y_G0_;
+    const double rise = s.G.y - pr_.y_G0;
     m.max_com_rise = std::isnan(m.max_com_rise) ? rise : std::max(m.max_com_rise, rise);
     m.min_com_rise = std::isnan(m.min_com_rise) ? rise : std::min(m.min_com_rise, rise);
     m.max_foot_rise = std::isnan(m.max_foot_rise) ? s.q[4] : std::max(m.max_foot_rise, s.q[4]);
@@ -594,8 +597,8 @@ class Runner {
   // change is about h² |R̈|).
   void refine_R_y(double t0, double t1, double R0, double R1, const State& x1, const Trig& tr1) {
     const Summary& m = sum();
-    const double margin =
-        4.0 * (std::abs(R1 - R0) + std::abs(R0 - prev_R_y_)) + 1e-9 * (std::abs(R0) + std::abs(R1));
+    const double margin = 4.0 * (std::abs(R1 - R0) + std::abs(R0 - pr_.prev_R_y)) +
+                          1e-9 * (std::abs(R0) + std::abs(R1));
     const bool straighten = ctx_.phase == Phase::straighten;
     const double peak = straighten ? m.R_y_peak_after_touchdown : m.R_y_peak;
     const bool want_max = std::isnan(peak) || std::max(R0, R1) + margin >= peak;
@@ -631,8 +634,8 @@ class Runner {
 
   void check_invariants(const State& x, const Point& pt) {
     const auto [res, P] = power_residual(ctx_, x, pt);
-    max_power_res_ = std::max(max_power_res_, res);
-    max_power_ = std::max(max_power_, P);
+    pr_.max_power_res = std::max(pr_.max_power_res, res);
+    pr_.max_power = std::max(pr_.max_power, P);
   }
 
   // The part of a Sample that observe, check_validity and describe_state read: what a step end
@@ -692,7 +695,7 @@ class Runner {
   void handle_step(double t0, double t1) {
     const SimOptions& o = params_.sim;
     const State x1 = stepper_.current_state();
-    last_dt_ = t1 - t0;
+    pr_.last_dt = t1 - t0;
 
     // Earliest guard that fired inside the step, located on the dense output.
     std::optional<Guard> fired;
@@ -733,7 +736,7 @@ class Runner {
       emit_samples_until(t1, true, &x1, &pt1.tr);
       const Sample s1 = step_end_sample(t1, x1, pt1);
       if (ctx_.phase == Phase::thrust || ctx_.phase == Phase::straighten)
-        refine_R_y(t0, t1, last_R_y_, s1.R_y, x1, pt1.tr);
+        refine_R_y(t0, t1, pr_.last_R_y, s1.R_y, x1, pt1.tr);
       observe(s1);
       check_invariants(x1, pt1);
       for (Guard g : guards_) {
@@ -746,10 +749,10 @@ class Runner {
           g0_[gi] = std::abs(P);
         }
       }
-      prev_R_y_ = last_R_y_;
-      last_R_y_ = s1.R_y;
-      last_x_ = x1;
-      last_t_ = t1;
+      pr_.prev_R_y = pr_.last_R_y;
+      pr_.last_R_y = s1.R_y;
+      pr_.last_x = x1;
+      pr_.last_t = t1;
       check_validity(s1);
       return;
     }
@@ -762,11 +765,11 @@ class Runner {
     // The part of the step up to the event can hold an extremum of R_y too (the thrust's peak
     // lies in the take-off step when the steps are long).
     if (ctx_.phase == Phase::thrust || ctx_.phase == Phase::straighten)
-      refine_R_y(t0, te, last_R_y_, se.R_y, xe, pte.tr);
+      refine_R_y(t0, te, pr_.last_R_y, se.R_y, xe, pte.tr);
     observe(se);
     check_invariants(xe, pte);
-    last_x_ = xe;
-    last_t_ = te;
+    pr_.last_x = xe;
+    pr_.last_t = te;
     if (hits_end) {
       end_run(te, se);
       return;
@@ -792,15 +795,15 @@ class Runner {
 
   void switch_phase(const char* name, double t, Phase to, const Sample& before, State x) {
     const Phase from = ctx_.phase;
-    sum().W_by_phase[energy_group(from)] += x[10] - phase_W0_;
+    sum().W_by_phase[energy_group(from)] += x[10] - pr_.phase_W0;
     ctx_.phase = to;
     const Sample after = evaluate(ctx_, t, x);
-    phase_W0_ = x[10];
+    pr_.phase_W0 = x[10];
     record_event(name, t, from, to, before, after);
     emit(after);     // the state is continuous here; only the torques jump
     observe(after);  // R_y jumps with the torque: its value just after the switch counts too
     restart(x, t);
-    last_R_y_ = prev_R_y_ = after.R_y;
+    pr_.last_R_y = pr_.prev_R_y = after.R_y;
   }
 
   void on_guard(Guard g, double t, State x, const Sample& s) {
@@ -852,7 +855,7 @@ class Runner {
         // the new orientation is set rather than read (the guard waits until it is clear of zero).
         const int gi = static_cast<int>(g);
         const double flipped = -power_sign_[gi];
-        const Point pt = restart(x, t, last_dt_);
+        const Point pt = restart(x, t, pr_.last_dt);
         power_sign_[gi] = flipped;
         g0_[gi] = flipped * drive_power_of(g, pt);
         return;
@@ -863,7 +866,7 @@ class Runner {
         // A marker only: continue the step from here without changing the dynamics. The stepped
         // state may lie a rounding-level amount before the crossing; the guard waits for the
         // next step end rather than fire again at once.
-        restart(x, t, last_dt_);
+        restart(x, t, pr_.last_dt);
         g0_[static_cast<int>(g)] = std::min(g0_[static_cast<int>(g)], 0.0);
         return;
       }
@@ -881,8 +884,8 @@ class Runner {
         const double W_T =
             impact_energy(imp.I_Gamma_c, hip_rate(qd_minus), hip_rate(imp.qd_plus));  // (26)
         for (int i = 0; i < 5; ++i) x[5 + i] = imp.qd_plus[i];
-        sum().W_by_phase[energy_group(from)] += x[10] - phase_W0_;
-        phase_W0_ = x[10];  // the impulsive term is counted apart from the phases
+        sum().W_by_phase[energy_group(from)] += x[10] - pr_.phase_W0;
+        pr_.phase_W0 = x[10];  // the impulsive term is counted apart from the phases
         x[10] += W_T;
         m.W_impact += W_T;
         if (m.touchdowns == 0) {
@@ -893,7 +896,7 @@ class Runner {
           m.impact_dy_minus = qd_minus[4];
         }
         ++m.touchdowns;
-        phase_W0_ = x[10];
+        pr_.phase_W0 = x[10];
         ctx_.phase = Phase::straighten;
         const Sample after = evaluate(ctx_, t, x);
         record_event("touchdown", t, from, Phase::straighten, s, after);
@@ -901,7 +904,7 @@ class Runner {
         emit(after);
         observe(after);
         restart(x, t);
-        last_R_y_ = prev_R_y_ = after.R_y;
+        pr_.last_R_y = pr_.prev_R_y = after.R_y;
         return;
       }
     }
@@ -915,23 +918,14 @@ class Runner {
     c.x = x;
     c.before = s;
     c.floor_active = ctx_.floor_active;
-    c.last_R_y = last_R_y_;
-    c.prev_R_y = prev_R_y_;
-    c.last_row_t = last_row_t_;
-    c.next_sample = next_sample_;
-    c.rhs_evals = rhs_evals_;
-    c.y_G0 = y_G0_;
-    c.phase_W0 = phase_W0_;
-    c.max_power_res = max_power_res_;
-    c.max_power = max_power_;
-    c.last_dt = last_dt_;
+    c.progress = pr_;
     done_ = true;
   }
 
   void end_run(double t, const Sample& s) {
     Summary& m = sum();
     m.end = t;
-    m.W_by_phase[energy_group(ctx_.phase)] += s.W - phase_W0_;
+    m.W_by_phase[energy_group(ctx_.phase)] += s.W - pr_.phase_W0;
     record_event("end", t, ctx_.phase, ctx_.phase, s, s);
     emit(s);
     done_ = true;
@@ -975,9 +969,9 @@ class Runner {
 
   void finish_summary() {
     Summary& m = sum();
-    m.W_total = last_x_[10];
-    m.power_balance_max_rel_residual = max_power_ > 0 ? max_power_res_ / max_power_ : 0.0;
-    m.rhs_evals = rhs_evals_;
+    m.W_total = pr_.last_x[10];
+    m.power_balance_max_rel_residual = pr_.max_power > 0 ? pr_.max_power_res / pr_.max_power : 0.0;
+    m.rhs_evals = pr_.rhs_evals;
     if (m.touchdowns > 0 && m.R_y_min_after_touchdown < 0.0 &&
         params_.sim.contact == ContactModel::bilateral) {
       char buf[200];
@@ -992,7 +986,7 @@ class Runner {
   struct System {
     Runner* self;
     void operator()(const State& x, State& dxdt, double /*t*/) {
-      ++self->rhs_evals_;
+      ++self->pr_.rhs_evals;
       state_derivative(self->ctx_, x, dxdt);
     }
     // f and sin/cos of α at the last step end (set by handle_step, cleared by restart; after a
@@ -1027,7 +1021,7 @@ class Runner {
       }
       State x, f;
       std::copy(xp, xp + x.size(), x.begin());
-      ++self->rhs_evals_;
+      ++self->pr_.rhs_evals;
       const Trig tr = trig_at(xp);
       derivative(self->ctx_, x, f, &tr);
       std::copy(f.begin(), f.end(), fp);
@@ -1049,7 +1043,7 @@ class Runner {
         return;
       }
       const Trig tr0 = is_cached(xp) ? cached_tr : trig_of(q_of(x));
-      ++self->rhs_evals_;  // the point itself (the Jacobian's entries are formulas at it)
+      ++self->pr_.rhs_evals;  // the point itself (the Jacobian's entries are formulas at it)
       jacobian_at(self->ctx_, x, tr0, J);
     }
   };
@@ -1064,18 +1058,8 @@ class Runner {
   std::vector<Guard> guards_;
   std::array<double, kGuardCount> g0_{};
   std::array<double, kGuardCount> power_sign_{};  // orientation of the power-sign guards
-  State last_x_{};
-  double last_t_ = 0.0;
-  double last_R_y_ = 0.0;
-  double prev_R_y_ = 0.0;  // R_y at the step end before last_R_y_'s (margin of refine_R_y)
-  double last_row_t_ = -1.0;
-  std::int64_t next_sample_ = 0;
-  std::int64_t rhs_evals_ = 0;
-  double y_G0_ = 0.0;
-  double phase_W0_ = 0.0;
-  double max_power_res_ = 0.0, max_power_ = 0.0;
+  RunProgress pr_;
   double restart_dt_ = 1e-5;
-  double last_dt_ = 0.0;  // size of the last accepted step, s
   bool done_ = false;
   CrouchCheckpoint::Data* crouch_ = nullptr;  // where run() stops at the thrust switch, if set
 };
