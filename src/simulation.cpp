@@ -343,6 +343,11 @@ double guard_value(Guard g, const PhaseContext& ctx, const State& x, const Point
     case Guard::touchdown:
       return x[4];
     case Guard::knee_power_sign:
+      if (!pt) {  // Γb_act φ̇b needs no dynamics: the knee torque is the controller's
+        const double phi_b = knee_angle(q_of(x)), dphi_b = knee_rate(qd_of(x));
+        return sign * knee_actuator_torque(c, ctx.phase, ctx.floor_active, phi_b, dphi_b) * dphi_b;
+      }
+      return sign * drive_power_of(g, *pt);
     case Guard::hip_power_sign:
       return sign * drive_power_of(g, pt ? *pt : solve_point(ctx, x));
   }
