@@ -55,6 +55,15 @@ class Packed {
 
   const Vector& current_state() const { return full_; }
 
+  // Inner's set_scale_floor for full-state entry i (ignored for a held entry).
+  void set_scale_floor(int i, double floor) requires requires(Inner& s) {
+    s.set_scale_floor(0, 0.0);
+  }
+  {
+    for (std::size_t k = 0; k < M; ++k)
+      if (kKeep[k] == i) inner_.set_scale_floor(static_cast<int>(k), floor);
+  }
+
   void calc_state(double t, Vector& out) const {
     typename Inner::Vector p;
     inner_.calc_state(t, p);

@@ -124,26 +124,28 @@ void derivative_of_point(const PhaseContext& ctx, const State& x, const Point& p
   dxdt[3] = 0.0;                  // x ≡ 0 in every phase
   dxdt[4] = flight ? x[9] : 0.0;  // y ≡ 0 in support
   for (int i = 0; i < 5; ++i) dxdt[5 + i] = pt.acc.qdd[i];
-  dxdt[10] = drive_power(pt.Gamma_b_act, pt.dphi_b, pt.Gamma_c_act, pt.dphi_c);  // (24)
+  dxdt[10] = pt.Gamma_b_act * pt.dphi_b;  // the powers whose absolute values (24) adds up
+  dxdt[11] = pt.Gamma_c_act * pt.dphi_c;
 }
 
 void derivative(const PhaseContext& ctx, const State& x, State& dxdt, const Trig* tr) {
   derivative_of_point(ctx, x, solve_point(ctx, x, tr), dxdt);
 }
 
-// ∂f/∂x at x (tr0 = trig_of(x's α)), 11×11 row-major. Rows of q are exact (q̇ → q, and
-// ẏ → y in flight); D, h and the torques do not depend on x, y, ẋ, ẏ or W, so the rows of q̈ and Ẇ
-// have entries only in the α (0..2) and α̇ (5..7) columns, all analytic: constrained_dynamics_dalpha
-// and _dalphadot, the controller's gains and the springs. (Forward differences, used before, were
-// off by h / 2|α̇j| relatively in the α̇ columns — q̈ is quadratic in α̇ — and cost six evaluations.)
-// (P0, pt), when given, are posture_of(x) and solve_point(ctx, x), already computed by the caller.
+// ∂f/∂x at x (tr0 = trig_of(x's α)), 12×12 row-major. Rows of q are exact (q̇ → q, and
+// ẏ → y in flight); D, h and the torques do not depend on x, y, ẋ, ẏ, E_b or E_c, so the rows of q̈,
+// Ė_b and Ė_c have entries only in the α (0..2) and α̇ (5..7) columns, all analytic:
+// constrained_dynamics_dalpha and _dalphadot, the controller's gains and the springs. (Forward
+// differences, used before, were off by h / 2|α̇j| relatively in the α̇ columns — q̈ is quadratic in α̇
+// — and cost six evaluations.) (P0, pt), when given, are posture_of(x) and solve_point(ctx, x),
+// already computed by the caller.
 void jacobian_at(const PhaseContext& ctx, const State& x, const Trig& tr0, double* J,
                  const Posture* P0_given = nullptr, const Point* pt_given = nullptr) {
   const Model& m = *ctx.model;
   const Params& p = *ctx.params;
-  std::fill(J, J + 121, 0.0);
-  for (int i = 0; i < 3; ++i) J[11 * i + 5 + i] = 1.0;
-  if (phase_contact(ctx.phase) == Contact::flight) J[11 * 4 + 9] = 1.0;
+  std::fill(J, J + 144, 0.0);
+  for (int i = 0; i < 3; ++i) J[12 * i + 5 + i] = 1.0;
+  if (phase_contact(ctx.phase) == Contact::flight) J[12 * 4 + 9] = 1.0;
   const Posture P0 = P0_given ? *P0_given : posture_of(m, phase_contact(ctx.phase), tr0);
 
   const Point pt = pt_given ? *pt_given : solve_point(ctx, x, tr0, P0);
@@ -158,24 +160,24 @@ void jacobian_at(const PhaseContext& ctx, const State& x, const Trig& tr0, doubl
   }
   Accel d[3];
   constrained_dynamics_dalpha(m, P0, qd_of(x), pt.acc, dGb, d);
-  // Ẇ = |Γb_act φ̇b| + |Γc_act φ̇c| (24), with Γc_act = Γc − k_c^s (π − φc).
-  const double sb = pt.Gamma_b_act * pt.dphi_b < 0 ? -1.0 : 1.0;
-  const double sc = pt.Gamma_c_act * pt.dphi_c < 0 ? -1.0 : 1.0;
+  // Ė_b = Γb_act φ̇b and Ė_c = Γc_act φ̇c, with Γc_act = Γc − k_c^s (π − φc).
   for (int j = 0; j < 3; ++j) {
-    for (int i = 0; i < 5; ++i) J[11 * (5 + i) + j] = d[j].qdd[i];
+    for (int i = 0; i < 5; ++i) J[12 * (5 + i) + j] = d[j].qdd[i];
     const double dGc_act = d[j].Gamma_c + p.springs.k_hip * dphic[j];
-    J[11 * 10 + j] = sb * dGb_act[j] * pt.dphi_b + sc * dGc_act * pt.dphi_c;
+    J[12 * 10 + j] = dGb_act[j] * pt.dphi_b;
+    J[12 * 11 + j] = dGc_act * pt.dphi_c;
   }
 
-  // α̇ columns; φ̇b = α̇1 − α̇2 and φ̇c = α̇2 − α̇3 enter Ẇ directly as well as through the torques.
+  // α̇ columns; φ̇b = α̇1 − α̇2 and φ̇c = α̇2 − α̇3 enter the powers directly as well as through the
+  // torques.
   double dGb_dot[3];
   for (int j = 0; j < 3; ++j) dGb_dot[j] = g.d_dphi * dphib[j];
   Accel dv[3];
   constrained_dynamics_dalphadot(m, P0, qd_of(x), dGb_dot, dv);
   for (int j = 0; j < 3; ++j) {
-    for (int i = 0; i < 5; ++i) J[11 * (5 + i) + 5 + j] = dv[j].qdd[i];
-    J[11 * 10 + 5 + j] = sb * (dGb_dot[j] * pt.dphi_b + pt.Gamma_b_act * dphib[j]) +
-                         sc * (dv[j].Gamma_c * pt.dphi_c + pt.Gamma_c_act * dphic[j]);
+    for (int i = 0; i < 5; ++i) J[12 * (5 + i) + 5 + j] = dv[j].qdd[i];
+    J[12 * 10 + 5 + j] = dGb_dot[j] * pt.dphi_b + pt.Gamma_b_act * dphib[j];
+    J[12 * 11 + 5 + j] = dv[j].Gamma_c * pt.dphi_c + pt.Gamma_c_act * dphic[j];
   }
 }
 
@@ -217,7 +219,7 @@ Sample sample_of_point(const PhaseContext& ctx, double t, const State& x, const 
   s.T = 0.5 * s.qd.dot(inertia_matrix(m, pt.tr) * s.qd);  // kinetic_energy, from pt.tr
   s.V = m.M * m.g * s.G.y;                                // potential_energy
   s.V_s = spring_energy(ctx.params->springs, pt.phi_b, pt.phi_c);
-  s.W = x[10];
+  s.W = NAN;  // not a function of the state: the Runner fills it in (see State)
   s.P_b = pt.Gamma_b_act * pt.dphi_b;
   s.P_c = pt.Gamma_c_act * pt.dphi_c;
   s.H_G = angular_momentum_about_com(m, pt.tr, s.q, s.qd);
@@ -247,13 +249,8 @@ enum class Guard {
   foot_apex,
   touchdown,
   liftoff,
-  // Sign changes of the drive powers Γb_act φ̇b and Γc_act φ̇c: the kinks of |P| in (24). A step
-  // across one integrates a kink with a method that assumes smoothness (an O(h²) error in W); the
-  // run restarts there instead, without an event row.
-  knee_power_sign,
-  hip_power_sign,
 };
-constexpr int kGuardCount = 11;
+constexpr int kGuardCount = 9;
 
 const char* guard_event_name(Guard g) {
   switch (g) {
@@ -275,10 +272,6 @@ const char* guard_event_name(Guard g) {
       return "touchdown";
     case Guard::liftoff:
       return "liftoff";
-    case Guard::knee_power_sign:
-      return "knee_power_sign";
-    case Guard::hip_power_sign:
-      return "hip_power_sign";
   }
   return "?";
 }
@@ -304,24 +297,11 @@ std::vector<Guard> active_guards(const PhaseContext& ctx) {
       if (ctx.params->sim.contact == ContactModel::unilateral) g = {Guard::liftoff};
       break;
   }
-  g.push_back(Guard::knee_power_sign);
-  g.push_back(Guard::hip_power_sign);
   return g;
 }
 
-double sign_of(double v) { return v > 0.0 ? 1.0 : v < 0.0 ? -1.0 : 0.0; }
-
-bool is_power_guard(Guard g) { return g == Guard::knee_power_sign || g == Guard::hip_power_sign; }
-
-// The drive power a power-sign guard watches, in watts.
-double drive_power_of(Guard g, const Point& pt) {
-  return g == Guard::knee_power_sign ? pt.Gamma_b_act * pt.dphi_b : pt.Gamma_c_act * pt.dphi_c;
-}
-
-// `pt`, when given, is solve_point(ctx, x) already computed by the caller. `sign` orients a
-// power-sign guard: the sign of its power where the run last (re)started, 0 while unknown.
-double guard_value(Guard g, const PhaseContext& ctx, const State& x, const Point* pt = nullptr,
-                   double sign = 0.0) {
+// `pt`, when given, is solve_point(ctx, x) already computed by the caller.
+double guard_value(Guard g, const PhaseContext& ctx, const State& x, const Point* pt = nullptr) {
   const ControlParams& c = ctx.params->control;
   switch (g) {
     case Guard::floor_off:
@@ -342,16 +322,24 @@ double guard_value(Guard g, const PhaseContext& ctx, const State& x, const Point
       return x[9];
     case Guard::touchdown:
       return x[4];
-    case Guard::knee_power_sign:
-      if (!pt) {  // Γb_act φ̇b needs no dynamics: the knee torque is the controller's
-        const double phi_b = knee_angle(q_of(x)), dphi_b = knee_rate(qd_of(x));
-        return sign * knee_actuator_torque(c, ctx.phase, ctx.floor_active, phi_b, dphi_b) * dphi_b;
-      }
-      return sign * drive_power_of(g, *pt);
-    case Guard::hip_power_sign:
-      return sign * drive_power_of(g, pt ? *pt : solve_point(ctx, x));
   }
   return 1.0;
+}
+
+// The drive power Γb_act φ̇b (k = 0) or Γc_act φ̇c (k = 1) at x, W. Γb_act φ̇b needs no dynamics
+// solve: the knee torque is the controller's.
+double drive_power_at(int k, const PhaseContext& ctx, const State& x) {
+  if (k == 0) {
+    const double phi_b = knee_angle(q_of(x)), dphi_b = knee_rate(qd_of(x));
+    return knee_actuator_torque(ctx.params->control, ctx.phase, ctx.floor_active, phi_b, dphi_b) *
+           dphi_b;
+  }
+  const Point pt = solve_point(ctx, x);
+  return pt.Gamma_c_act * pt.dphi_c;
+}
+
+double drive_power_of(int k, const Point& pt) {
+  return k == 0 ? pt.Gamma_b_act * pt.dphi_b : pt.Gamma_c_act * pt.dphi_c;
 }
 
 int energy_group(Phase p) {
@@ -419,7 +407,9 @@ struct RunProgress {
   double y_G0 = 0.0;
   double phase_W0 = 0.0;
   double max_power_res = 0.0, max_power = 0.0;
-  double last_dt = 0.0;  // size of the last accepted step, s
+  double last_dt = 0.0;           // size of the last accepted step, s
+  double W = 0.0;                 // energy of the drives (24)+(26) up to last_t, J
+  std::array<double, 2> P{0, 0};  // Γb_act φ̇b and Γc_act φ̇c at last_x, in its phase, W
 };
 
 // A run stopped where the crouch → thrust guard fired: the Runner's state just before it acts on
@@ -463,7 +453,7 @@ class Runner {
     ctx_.floor_active =
         pd_torque(c, knee_angle(q_of(x)), c.crouch_knee_angle, 0.0) < c.crouch_torque_floor;
     double t = 0.0;
-    const Sample s0 = evaluate(ctx_, t, x);
+    const Sample s0 = evaluate_here(t, x);
     pr_.y_G0 = s0.G.y;
     sum().R_y_initial = s0.R_y;
     record_event("start", t, ctx_.phase, ctx_.phase, s0, s0);
@@ -506,7 +496,7 @@ class Runner {
         ++sum().steps;
         const State& x1 = stepper_.current_state();
         if (!all_finite(x1)) {
-          fail(Status::non_finite, "non-finite state after a step", evaluate(ctx_, t0, pr_.last_x));
+          fail(Status::non_finite, "non-finite state after a step", evaluate_here(t0, pr_.last_x));
           break;
         }
         handle_step(t0, t1);
@@ -519,7 +509,64 @@ class Runner {
 
   Summary& sum() { return result_.summary; }
 
-  Sample current_sample() { return evaluate(ctx_, pr_.last_t, pr_.last_x); }
+  Sample current_sample() { return evaluate_here(pr_.last_t, pr_.last_x); }
+
+  // evaluate() at the last step end or event (t, x), with its W.
+  Sample evaluate_here(double t, const State& x) const {
+    Sample s = evaluate(ctx_, t, x);
+    s.W = pr_.W;
+    return s;
+  }
+
+  // The signed works pass through 0 where W does not: their errors are weighed against W, the
+  // energy they add up to (the steppers that allow it).
+  void scale_works() {
+    if constexpr (requires { stepper_.set_scale_floor(10, 0.0); })
+      for (int k = 0; k < 2; ++k) stepper_.set_scale_floor(10 + k, pr_.W);
+  }
+
+  // W (24) over one step from (t0, x0), where it was W0: the total variation of the signed works
+  // E_b, E_c, taken in two pieces where a power changes sign between the step's ends (located on
+  // the dense output; the value of E there is its extremum, so the place need not be exact).
+  struct StepWork {
+    double W0;
+    std::array<double, 2> E0, t_kink, E_kink;
+    std::array<bool, 2> kink;
+    // W at time t in the step, x the state there.
+    double at(double t, const State& x) const {
+      double W = W0;
+      for (int k = 0; k < 2; ++k) {
+        const double E = x[10 + k];
+        W += kink[k] && t > t_kink[k] ? std::abs(E_kink[k] - E0[k]) + std::abs(E - E_kink[k])
+                                      : std::abs(E - E0[k]);
+      }
+      return W;
+    }
+  };
+  // For the step (t0, te], the dense output covering it and pte the point at its end.
+  StepWork step_work(double t0, double te, const Point& pte) {
+    StepWork w;
+    w.W0 = pr_.W;
+    State xs;
+    for (int k = 0; k < 2; ++k) {
+      w.E0[k] = pr_.last_x[10 + k];
+      const double P0 = pr_.P[k], P1 = drive_power_of(k, pte);
+      w.kink[k] = (P0 > 0.0 && P1 < 0.0) || (P0 < 0.0 && P1 > 0.0);
+      if (!w.kink[k]) continue;
+      auto f = [&](double t) {
+        stepper_.calc_state(t, xs);
+        return drive_power_at(k, ctx_, xs);
+      };
+      std::uintmax_t iters = 200;
+      const double tol = params_.sim.event_tol;
+      const auto br = boost::math::tools::toms748_solve(
+          f, t0, te, P0, P1, [tol](double a, double b) { return b - a <= tol; }, iters);
+      w.t_kink[k] = 0.5 * (br.first + br.second);
+      stepper_.calc_state(w.t_kink[k], xs);
+      w.E_kink[k] = xs[10 + k];
+    }
+    return w;
+  }
 
   // dt0: the first step to try; 0 for restart_dt_ (after a switch of the dynamics). Returns the
   // point at x (the guards' start values come from it).
@@ -528,13 +575,11 @@ class Runner {
     pr_.last_t = t;
     guards_ = active_guards(ctx_);
     const Point pt = solve_point(ctx_, x);
-    for (Guard g : guards_) {
-      const int gi = static_cast<int>(g);
-      if (is_power_guard(g)) power_sign_[gi] = sign_of(drive_power_of(g, pt));
-      g0_[gi] = guard_value(g, ctx_, x, &pt, power_sign_[gi]);
-    }
+    for (Guard g : guards_) g0_[static_cast<int>(g)] = guard_value(g, ctx_, x, &pt);
+    for (int k = 0; k < 2; ++k) pr_.P[k] = drive_power_of(k, pt);  // the new phase's powers
     system_.has_cached = system_.has_point = false;  // the phase (and so f) may have changed
     stepper_.initialize(x, t, dt0 > 0.0 ? dt0 : restart_dt_);
+    scale_works();
     return pt;
   }
 
@@ -545,7 +590,7 @@ class Runner {
 
   // The rows at the sample times up to t_hi, from the dense output of the last step. With
   // (x1, tr1) the step end and its sin/cos, the rows take theirs by trig_close_to.
-  void emit_samples_until(double t_hi, bool inclusive, const State* x1 = nullptr,
+  void emit_samples_until(const StepWork& w, double t_hi, bool inclusive, const State* x1 = nullptr,
                           const Trig* tr1 = nullptr) {
     if (!sink_) return;
     const double rate = params_.sim.sample_rate;
@@ -556,8 +601,10 @@ class Runner {
       ++pr_.next_sample;
       if (tk <= pr_.last_row_t) continue;
       stepper_.calc_state(tk, xs);
-      emit(x1 ? evaluate_with(ctx_, tk, xs, trig_close_to(xs.data(), *x1, *tr1))
-              : evaluate(ctx_, tk, xs));
+      Sample s = x1 ? evaluate_with(ctx_, tk, xs, trig_close_to(xs.data(), *x1, *tr1))
+                    : evaluate(ctx_, tk, xs);
+      s.W = w.at(tk, xs);
+      emit(s);
     }
   }
 
@@ -681,14 +728,13 @@ class Runner {
   double step_to_event(std::optional<Guard> fired, double t0, double t1, double te) {
     if (!(te < t1)) return te;
     stepper_.step_to(std::ref(system_), te);
-    if (!fired || is_power_guard(*fired)) return te;
+    if (!fired) return te;
     const Guard g = *fired;
-    const double sign = power_sign_[static_cast<int>(g)];
-    const double G = guard_value(g, ctx_, stepper_.current_state(), nullptr, sign);
+    const double G = guard_value(g, ctx_, stepper_.current_state());
     const double d = 1e-3 * (te - t0);
     State xs;
     stepper_.calc_state(te - d, xs);
-    const double slope = (G - guard_value(g, ctx_, xs, nullptr, sign)) / d;
+    const double slope = (G - guard_value(g, ctx_, xs)) / d;
     const double tn = te - G / slope;
     if (G != 0.0 && std::isfinite(tn) && tn > t0 && tn <= t1) {
       stepper_.step_to(std::ref(system_), tn);
@@ -718,11 +764,11 @@ class Runner {
     system_.has_cached = system_.has_point = true;
     for (Guard g : guards_) {
       const int gi = static_cast<int>(g);
-      g1[gi] = guard_value(g, ctx_, x1, &pt1, power_sign_[gi]);
+      g1[gi] = guard_value(g, ctx_, x1, &pt1);
       if (!(g0_[gi] > 0.0 && g1[gi] <= 0.0)) continue;
       auto f = [&](double t) {
         stepper_.calc_state(t, xs);
-        return guard_value(g, ctx_, xs, nullptr, power_sign_[gi]);
+        return guard_value(g, ctx_, xs);
       };
       std::uintmax_t iters = 200;
       const double tol = o.event_tol;
@@ -738,35 +784,32 @@ class Runner {
 
     const bool hits_end = t1 >= o.t_end && !(fired && t_fire <= o.t_end);
     if (!fired && !hits_end) {
-      emit_samples_until(t1, true, &x1, &pt1.tr);
-      const Sample s1 = step_end_sample(t1, x1, pt1);
+      const StepWork w = step_work(t0, t1, pt1);
+      emit_samples_until(w, t1, true, &x1, &pt1.tr);
+      Sample s1 = step_end_sample(t1, x1, pt1);
       if (ctx_.phase == Phase::thrust || ctx_.phase == Phase::straighten)
         refine_R_y(t0, t1, pr_.last_R_y, s1.R_y, x1, pt1.tr);
       observe(s1);
       check_invariants(x1, pt1);
-      for (Guard g : guards_) {
-        const int gi = static_cast<int>(g);
-        g0_[gi] = g1[gi];
-        // A power that was zero at the restart is oriented by its first non-zero value.
-        if (is_power_guard(g) && power_sign_[gi] == 0.0) {
-          const double P = drive_power_of(g, pt1);
-          power_sign_[gi] = sign_of(P);
-          g0_[gi] = std::abs(P);
-        }
-      }
+      for (Guard g : guards_) g0_[static_cast<int>(g)] = g1[static_cast<int>(g)];
       pr_.prev_R_y = pr_.last_R_y;
       pr_.last_R_y = s1.R_y;
       pr_.last_x = x1;
       pr_.last_t = t1;
+      pr_.W = s1.W = w.at(t1, x1);  // (s1's W for the failure row check_validity may write)
+      for (int k = 0; k < 2; ++k) pr_.P[k] = drive_power_of(k, pt1);
+      scale_works();
       check_validity(s1);
       return;
     }
 
     State xe;
     const double te = state_at_event(fired, t0, t1, hits_end ? o.t_end : t_fire, xe);
-    emit_samples_until(te, false);
     const Point pte = solve_point(ctx_, xe);
-    const Sample se = sample_of_point(ctx_, te, xe, pte);
+    const StepWork w = step_work(t0, te, pte);
+    emit_samples_until(w, te, false);
+    Sample se = sample_of_point(ctx_, te, xe, pte);
+    se.W = w.at(te, xe);
     // The part of the step up to the event can hold an extremum of R_y too (the thrust's peak
     // lies in the take-off step when the steps are long).
     if (ctx_.phase == Phase::thrust || ctx_.phase == Phase::straighten)
@@ -775,6 +818,9 @@ class Runner {
     check_invariants(xe, pte);
     pr_.last_x = xe;
     pr_.last_t = te;
+    pr_.W = se.W;
+    for (int k = 0; k < 2; ++k) pr_.P[k] = drive_power_of(k, pte);
+    scale_works();
     if (hits_end) {
       end_run(te, se);
       return;
@@ -800,10 +846,10 @@ class Runner {
 
   void switch_phase(const char* name, double t, Phase to, const Sample& before, State x) {
     const Phase from = ctx_.phase;
-    sum().W_by_phase[energy_group(from)] += x[10] - pr_.phase_W0;
+    sum().W_by_phase[energy_group(from)] += pr_.W - pr_.phase_W0;
     ctx_.phase = to;
-    const Sample after = evaluate(ctx_, t, x);
-    pr_.phase_W0 = x[10];
+    const Sample after = evaluate_here(t, x);
+    pr_.phase_W0 = pr_.W;
     record_event(name, t, from, to, before, after);
     emit(after);     // the state is continuous here; only the torques jump
     observe(after);  // R_y jumps with the torque: its value just after the switch counts too
@@ -818,7 +864,7 @@ class Runner {
       case Guard::floor_off:
       case Guard::floor_on: {
         ctx_.floor_active = (g == Guard::floor_on);
-        const Sample after = evaluate(ctx_, t, x);
+        const Sample after = evaluate_here(t, x);
         record_event(guard_event_name(g), t, from, from, s, after);
         emit(after);
         restart(x, t);
@@ -853,18 +899,6 @@ class Runner {
         if (std::isnan(m.apex)) m.apex = t;
         switch_phase("apex", t, Phase::flight_descent, s, x);
         return;
-      case Guard::knee_power_sign:
-      case Guard::hip_power_sign: {
-        // A kink of |P| only: the dynamics, and so the step size, stay. The power has changed
-        // sign here; the stepped state may still show the old one by a rounding-level amount, so
-        // the new orientation is set rather than read (the guard waits until it is clear of zero).
-        const int gi = static_cast<int>(g);
-        const double flipped = -power_sign_[gi];
-        const Point pt = restart(x, t, pr_.last_dt);
-        power_sign_[gi] = flipped;
-        g0_[gi] = flipped * drive_power_of(g, pt);
-        return;
-      }
       case Guard::foot_apex: {
         record_event("foot_apex", t, from, from, s, s);
         emit(s);
@@ -889,9 +923,8 @@ class Runner {
         const double W_T =
             impact_energy(imp.I_Gamma_c, hip_rate(qd_minus), hip_rate(imp.qd_plus));  // (26)
         for (int i = 0; i < 5; ++i) x[5 + i] = imp.qd_plus[i];
-        sum().W_by_phase[energy_group(from)] += x[10] - pr_.phase_W0;
-        pr_.phase_W0 = x[10];  // the impulsive term is counted apart from the phases
-        x[10] += W_T;
+        sum().W_by_phase[energy_group(from)] += pr_.W - pr_.phase_W0;
+        pr_.W += W_T;  // the impulsive term is counted apart from the phases
         m.W_impact += W_T;
         if (m.touchdowns == 0) {
           m.touchdown = t;
@@ -901,9 +934,9 @@ class Runner {
           m.impact_dy_minus = qd_minus[4];
         }
         ++m.touchdowns;
-        pr_.phase_W0 = x[10];
+        pr_.phase_W0 = pr_.W;
         ctx_.phase = Phase::straighten;
-        const Sample after = evaluate(ctx_, t, x);
+        const Sample after = evaluate_here(t, x);
         record_event("touchdown", t, from, Phase::straighten, s, after);
         emit(s);
         emit(after);
@@ -974,7 +1007,7 @@ class Runner {
 
   void finish_summary() {
     Summary& m = sum();
-    m.W_total = pr_.last_x[10];
+    m.W_total = pr_.W;
     m.power_balance_max_rel_residual = pr_.max_power > 0 ? pr_.max_power_res / pr_.max_power : 0.0;
     m.rhs_evals = pr_.rhs_evals;
     if (m.touchdowns > 0 && m.R_y_min_after_touchdown < 0.0 &&
@@ -1062,18 +1095,17 @@ class Runner {
   Result result_;
   std::vector<Guard> guards_;
   std::array<double, kGuardCount> g0_{};
-  std::array<double, kGuardCount> power_sign_{};  // orientation of the power-sign guards
   RunProgress pr_;
   double restart_dt_ = 1e-5;
   bool done_ = false;
   CrouchCheckpoint::Data* crouch_ = nullptr;  // where run() stops at the thrust switch, if set
 };
 
-// The entries of State the implicit steppers integrate: α1..α3, y, their rates and W, read by
-// them as (positions[4], velocities[4], W). x and ẋ are 0 in every phase (touchdown_impact gives
-// ẋ⁺ = 0 too), so Packed holds them.
+// The entries of State the implicit steppers integrate: α1..α3, y, their rates and E_b, E_c, read
+// by them as (positions[4], velocities[4], quadratures[2]). x and ẋ are 0 in every phase
+// (touchdown_impact gives ẋ⁺ = 0 too), so Packed holds them.
 constexpr std::size_t kStateSize = std::tuple_size_v<State>;
-constexpr std::array<int, 9> kMoving = {0, 1, 2, 4, 5, 6, 7, 9, 10};
+constexpr std::array<int, 10> kMoving = {0, 1, 2, 4, 5, 6, 7, 9, 10, 11};
 
 // Calls f(runner) with the Runner of params.sim.integrator.
 template <class F>
@@ -1091,12 +1123,12 @@ Result with_runner(const Params& params, const SampleSink& sink, F f) {
       return f(r);
     }
     case Integrator::rosenbrock4_eigen: {
-      using Stepper = Packed<Rosenbrock4Fixed<9, 4>, kStateSize, kMoving>;
+      using Stepper = Packed<Rosenbrock4Fixed<10, 4>, kStateSize, kMoving>;
       Runner<Stepper> r(params, Stepper(o.atol, o.rtol, o.max_step, kStateSize), sink);
       return f(r);
     }
     case Integrator::rodas5p: {
-      using Stepper = Packed<Rodas5PFixed<9, 4>, kStateSize, kMoving>;
+      using Stepper = Packed<Rodas5PFixed<10, 4>, kStateSize, kMoving>;
       Runner<Stepper> r(params, Stepper(o.atol, o.rtol, o.max_step, kStateSize), sink);
       return f(r);
     }

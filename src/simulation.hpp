@@ -51,8 +51,11 @@ struct Params {
   bool operator==(const Params&) const = default;
 };
 
-// odeint state: q (0..4), q̇ (5..9), W (10).
-using State = std::array<double, 11>;
+// odeint state: q (0..4), q̇ (5..9), and the signed works of the drives E_b = ∫ Γb_act φ̇b dt (10)
+// and E_c = ∫ Γc_act φ̇c dt (11), J. The energy W of (24) integrates |Γ φ̇|, whose kinks where a
+// power changes sign no smooth integrator should see; the signed works are smooth, and W is their
+// total variation (the simulation splits each step at the sign changes; see Sample::W).
+using State = std::array<double, 12>;
 
 // One row of the time series: the state and everything derived from it.
 struct Sample {
@@ -176,8 +179,7 @@ struct PhaseContext {
 Sample evaluate(const PhaseContext& ctx, double t, const State& x);
 // d/dt of the state, as integrated.
 void state_derivative(const PhaseContext& ctx, const State& x, State& dxdt);
-// ∂(state_derivative)/∂x, 11×11 row-major, as the implicit stepper uses it: exact in the position
-// rows and α columns, forward differences in the α̇ columns.
+// ∂(state_derivative)/∂x, 12×12 row-major, as the implicit stepper uses it (analytic).
 void state_jacobian(const PhaseContext& ctx, const State& x, double* J);
 // Rest state (18): α = 0, x = y = 0, q̇ = 0, W = 0.
 State initial_state();

@@ -28,11 +28,12 @@ struct Rhs {
 struct Jacobian {
   const Rosenbrock4Stepper::Callbacks* cb;
   void operator()(const UVector& x, UMatrix& J, const double& /*t*/, UVector& dfdt) const {
-    double buf[11 * 11];
+    constexpr int n = Rosenbrock4Stepper::kN;
+    double buf[n * n];
     cb->jacobian(cb->self, &x(0), buf);
-    for (int i = 0; i < 11; ++i)
-      for (int j = 0; j < 11; ++j) J(i, j) = buf[11 * i + j];
-    for (int i = 0; i < 11; ++i) dfdt(i) = 0.0;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) J(i, j) = buf[n * i + j];
+    for (int i = 0; i < n; ++i) dfdt(i) = 0.0;
   }
 };
 
@@ -41,7 +42,7 @@ struct Jacobian {
 struct Rosenbrock4Stepper::Impl {
   using Controller = odeint::rosenbrock4_controller<odeint::rosenbrock4<double>>;
   odeint::rosenbrock4_dense_output<Controller> dense;
-  UVector buf = UVector(11);
+  UVector buf = UVector(kN);
   Impl(double atol, double rtol, double max_dt) : dense(Controller(atol, rtol, max_dt)) {}
 };
 
@@ -53,7 +54,7 @@ Rosenbrock4Stepper& Rosenbrock4Stepper::operator=(Rosenbrock4Stepper&&) noexcept
 
 void Rosenbrock4Stepper::initialize(const Vector& x, double t, double dt) {
   UVector& u = impl_->buf;
-  for (int i = 0; i < 11; ++i) u(i) = x[i];
+  for (int i = 0; i < kN; ++i) u(i) = x[i];
   impl_->dense.initialize(u, t, dt);
   current_ = x;
 }
@@ -61,14 +62,14 @@ void Rosenbrock4Stepper::initialize(const Vector& x, double t, double dt) {
 std::pair<double, double> Rosenbrock4Stepper::step(const Callbacks& cb) {
   const auto r = impl_->dense.do_step(std::make_pair(Rhs{&cb}, Jacobian{&cb}));
   const UVector& u = impl_->dense.current_state();
-  for (int i = 0; i < 11; ++i) current_[i] = u(i);
+  for (int i = 0; i < kN; ++i) current_[i] = u(i);
   return r;
 }
 
 void Rosenbrock4Stepper::calc_state(double t, Vector& x) const {
   UVector& u = impl_->buf;
   impl_->dense.calc_state(t, u);
-  for (int i = 0; i < 11; ++i) x[i] = u(i);
+  for (int i = 0; i < kN; ++i) x[i] = u(i);
 }
 
 }  // namespace jumpsim

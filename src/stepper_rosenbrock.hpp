@@ -3,10 +3,10 @@
 // not compile as C++20 with Boost 1.74, so stepper_rosenbrock.cpp is built as C++17 on its own.
 //
 // The interface is the one Runner in simulation.cpp uses for odeint's dense-output steppers
-// (initialize, do_step, current_state, calc_state), over the same 11-entry state. The system passed
+// (initialize, do_step, current_state, calc_state), over the same 12-entry state. The system passed
 // to do_step (through std::ref) provides
-//   void rhs(const double* x, double* dxdt);       // f(x), 11 entries
-//   void jacobian(const double* x, double* J);     // ∂f/∂x, 11×11 row-major
+//   void rhs(const double* x, double* dxdt);       // f(x), 12 entries
+//   void jacobian(const double* x, double* J);     // ∂f/∂x, 12×12 row-major
 // The system is autonomous within a phase (∂f/∂t = 0).
 #pragma once
 
@@ -24,7 +24,8 @@ namespace jumpsim {
 
 class Rosenbrock4Stepper {
  public:
-  using Vector = std::array<double, 11>;
+  static constexpr int kN = 12;  // entries of the state
+  using Vector = std::array<double, kN>;
 
   Rosenbrock4Stepper(double atol, double rtol, double max_dt);
   ~Rosenbrock4Stepper();
@@ -198,6 +199,10 @@ class RosenbrockFixed {
   }
 
   const Vector& current_state() const { return current_; }
+
+  // The error norm weighs entry i's error against atol + rtol · max(|x_i|, floor): a floor for an
+  // entry whose own value is no measure of its size (a signed integral that passes through 0).
+  void set_scale_floor(int i, double floor) { floor_[i] = floor; }
 
   void calc_state(double t, Vector& out) const {
     if (!K_ready_) {  // formed on first use: runs without rows or events rarely need it
@@ -406,7 +411,7 @@ class RosenbrockFixed {
     // Error norm and step-size control of rosenbrock4_controller.
     double err = 0.0;
     for (int i = 0; i < N; ++i) {
-      const double sk = atol_ + rtol_ * std::max(std::abs(x_[i]), std::abs(xnew[i]));
+      const double sk = atol_ + rtol_ * std::max({std::abs(x_[i]), std::abs(xnew[i]), floor_[i]});
       err += xerr[i] * xerr[i] / (sk * sk);
     }
     err = std::sqrt(err / norm_size_);
@@ -462,6 +467,7 @@ class RosenbrockFixed {
 
   double atol_, rtol_, max_dt_;
   int norm_size_;
+  std::array<double, N> floor_{};  // set_scale_floor
   V x_ = V::Zero(), x_old_ = V::Zero();
   V f0_ = V::Zero();  // f and ∂f/∂x at the last step's start, x_old_
   RowMat J0_ = RowMat::Zero();

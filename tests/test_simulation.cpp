@@ -250,6 +250,38 @@ TEST(Simulation, IntegratedEnergyBalanceInEachPhase) {
   }
 }
 
+// W (24) is integrated as the total variation of the signed works: between two rows of a 20 kHz
+// series its increment must be ∫ (|Γb_act φ̇b| + |Γc_act φ̇c|) dt, also across the sign changes
+// of the powers. Reference: each power linear between the rows, split at its zero.
+TEST(Simulation, EnergyIsTheIntegralOfTheAbsolutePowers) {
+  auto abs_integral = [](double pa, double pb, double dt) {
+    if ((pa >= 0) == (pb >= 0)) return 0.5 * (std::abs(pa) + std::abs(pb)) * dt;
+    return 0.5 * (pa * pa + pb * pb) / (std::abs(pa) + std::abs(pb)) * dt;
+  };
+  const auto& s = fine_run().samples;
+  double last_switch = 0.0, worst = 0.0, worst_at_kink = 0.0;
+  int kinks = 0;
+  for (std::size_t i = 1; i < s.size(); ++i) {
+    const Sample& a = s[i - 1];
+    const Sample& b = s[i];
+    if (a.phase != b.phase) last_switch = b.t;
+    // As in IntegratedEnergyBalanceInEachPhase: away from the switches' µs transients.
+    if (a.phase != b.phase || b.t - a.t < 1e-5 || a.t < last_switch + 2e-3) continue;
+    const double dt = b.t - a.t;
+    const double ref = abs_integral(a.P_b, b.P_b, dt) + abs_integral(a.P_c, b.P_c, dt);
+    const double err = std::abs((b.W - a.W) - ref);
+    worst = std::max(worst, err);
+    if (a.P_b * b.P_b < 0 || a.P_c * b.P_c < 0) {
+      ++kinks;
+      worst_at_kink = std::max(worst_at_kink, err);
+    }
+  }
+  EXPECT_GE(kinks, 2);  // the powers change sign in the quiet parts too
+  // The reference's own error on 50 µs rows: 2.3e-4 J at worst, 1e-4 J in the kink rows.
+  EXPECT_LT(worst, 1e-3);
+  EXPECT_LT(worst_at_kink, 1e-3);
+}
+
 TEST(Simulation, EnergyByPhaseSumsToTotal) {
   const Summary& s = paper_run().result.summary;
   double sum = s.W_impact;
@@ -391,10 +423,12 @@ TEST(Simulation, JacobianMatchesCentralDifferences) {
         x[i] = smp.q[i];
         x[5 + i] = smp.qd[i];
       }
-      x[10] = smp.W;
-      double J[121];
+      x[10] = 1.0;  // E_b and E_c: nothing depends on them
+      x[11] = -2.0;
+      constexpr int ns = std::tuple_size_v<State>;
+      double J[ns * ns];
       state_jacobian(ctx, x, J);
-      for (int j = 0; j < 11; ++j) {
+      for (int j = 0; j < ns; ++j) {
         // Central differences with one Richardson step: truncation O(h⁴), rounding ≈ ε |f| / h.
         const double h = 1e-4 * std::max(1.0, std::abs(x[j]));
         auto central = [&](double hh, State& fmax) {
@@ -403,37 +437,30 @@ TEST(Simulation, JacobianMatchesCentralDifferences) {
           xm[j] -= hh;
           state_derivative(ctx, xp, fp);
           state_derivative(ctx, xm, fm);
-          for (int i = 0; i < 11; ++i) {
+          for (int i = 0; i < ns; ++i) {
             d[i] = (fp[i] - fm[i]) / (2 * hh);
             fmax[i] = std::max({fmax[i], std::abs(fp[i]), std::abs(fm[i])});
           }
           return d;
         };
-        // Where a kink of the model lies within ±h — a power |Γ φ̇| of (24) through zero, or the
-        // torque limit engaging — a difference quotient means nothing: such columns are skipped
-        // (the W row alone for a power sign change).
-        auto signs = [&](double dx) {
+        // Where the torque limit engages within ±h (a kink of the model) a difference quotient
+        // means nothing: such columns are skipped. (The signed powers Ė_b, Ė_c have no kink.)
+        auto clamped = [&](double dx) {
           State xs = x;
           xs[j] += dx;
           const Sample e = evaluate(ctx, 0.0, xs);
-          const bool clamped =
-              pc.control.torque_limit > 0 && std::abs(e.Gamma_b_act) >= pc.control.torque_limit;
-          return std::array<int, 3>{e.P_b > 0, e.P_c > 0, clamped};
+          return pc.control.torque_limit > 0 && std::abs(e.Gamma_b_act) >= pc.control.torque_limit;
         };
-        const auto s0 = signs(0.0), sp = signs(h), sm = signs(-h);
-        entries += 11;
-        if (s0[2] != sp[2] || s0[2] != sm[2]) continue;
-        const bool w_smooth = s0[0] == sp[0] && s0[0] == sm[0] && s0[1] == sp[1] &&
-                              s0[1] == sm[1] && std::abs(x[5] - x[6]) > 0 &&
-                              std::abs(x[6] - x[7]) > 0;
+        entries += ns;
+        const bool c0 = clamped(0.0);
+        if (c0 != clamped(h) || c0 != clamped(-h)) continue;
         State fmax{};
         const State d1 = central(h, fmax), d2 = central(h / 2, fmax);
-        for (int i = 0; i < 11; ++i) {
-          if (i == 10 && !w_smooth) continue;
+        for (int i = 0; i < ns; ++i) {
           ++checked;
           const double fd = (4 * d2[i] - d1[i]) / 3;
           const double tol = 1e-6 * std::max(1.0, std::abs(fd)) + 1e-11 * fmax[i] / h;
-          EXPECT_NEAR(J[11 * i + j], fd, tol)
+          EXPECT_NEAR(J[ns * i + j], fd, tol)
               << "t " << smp.t << " variant " << variant << " row " << i << " col " << j;
         }
       }
