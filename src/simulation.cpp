@@ -326,8 +326,8 @@ double guard_value(Guard g, const PhaseContext& ctx, const State& x, const Point
   return 1.0;
 }
 
-// The drive power Γb_act φ̇b (k = 0) or Γc_act φ̇c (k = 1) at x, W. Γb_act φ̇b needs no dynamics
-// solve: the knee torque is the controller's.
+// The drive power Γb_act φ̇b (k = 0) or Γc_act φ̇c (k = 1) at x, in watts. Γb_act φ̇b needs no
+// dynamics solve: the knee torque is the controller's.
 double drive_power_at(int k, const PhaseContext& ctx, const State& x) {
   if (k == 0) {
     const double phi_b = knee_angle(q_of(x)), dphi_b = knee_rate(qd_of(x));
