@@ -2,7 +2,7 @@
 // the motion (their derivative is 0 in every phase), held at the values initialize gave them.
 //
 // jumpsim's state has x ≡ 0 and ẋ ≡ 0 in every phase (the feet never slide, and x_G = 0 is kept by
-// the hip torque): integrating them costs the implicit stepper two of its eleven entries in every
+// the hip torque): integrating them costs the implicit stepper two of its twelve entries in every
 // stage sum, error norm and linear solve, for nothing. Packed<Inner, NFull, kKeep> presents the
 // interface of the Runner's steppers (initialize, do_step, step_to, current_state, calc_state) on
 // NFull-entry states, and runs Inner on the kKeep.size() entries listed in kKeep. The system passed

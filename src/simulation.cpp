@@ -326,20 +326,19 @@ double guard_value(Guard g, const PhaseContext& ctx, const State& x, const Point
   return 1.0;
 }
 
-// The drive power Γb_act φ̇b (k = 0) or Γc_act φ̇c (k = 1) at x, in watts. Γb_act φ̇b needs no
-// dynamics solve: the knee torque is the controller's.
+// The drive power Γb_act φ̇b (k = 0) or Γc_act φ̇c (k = 1) at a solved point, in watts.
+double drive_power_of(int k, const Point& pt) {
+  return k == 0 ? pt.Gamma_b_act * pt.dphi_b : pt.Gamma_c_act * pt.dphi_c;
+}
+
+// The same at a state x. Γb_act φ̇b needs no dynamics solve: the knee torque is the controller's.
 double drive_power_at(int k, const PhaseContext& ctx, const State& x) {
   if (k == 0) {
     const double phi_b = knee_angle(q_of(x)), dphi_b = knee_rate(qd_of(x));
     return knee_actuator_torque(ctx.params->control, ctx.phase, ctx.floor_active, phi_b, dphi_b) *
            dphi_b;
   }
-  const Point pt = solve_point(ctx, x);
-  return pt.Gamma_c_act * pt.dphi_c;
-}
-
-double drive_power_of(int k, const Point& pt) {
-  return k == 0 ? pt.Gamma_b_act * pt.dphi_b : pt.Gamma_c_act * pt.dphi_c;
+  return drive_power_of(1, solve_point(ctx, x));
 }
 
 int energy_group(Phase p) {

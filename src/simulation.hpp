@@ -176,6 +176,7 @@ struct PhaseContext {
   bool floor_active;  // crouch limiter mode
 };
 // Evaluates the state as a Sample (t left for the caller); sample.qd/qdd-derived fields included.
+// W is NaN: it is the total variation of the signed works over the run, not a function of x.
 Sample evaluate(const PhaseContext& ctx, double t, const State& x);
 // d/dt of the state, as integrated.
 void state_derivative(const PhaseContext& ctx, const State& x, State& dxdt);
