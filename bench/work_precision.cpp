@@ -1,6 +1,8 @@
 // Work–precision table: every integrator over rtol = 1e-4 … 1e-12 (atol = rtol / 100) on the paper
-// jump. For each run: steps, RHS evaluations, median CPU time per jump, and the relative error of
-// the summary numbers against a reference run (dopri5, rtol 1e-12, atol 1e-14).
+// jump, with the default per-phase tolerance scales (simulation.tol_scale) and, for the two
+// Eigen Rosenbrock steppers, also with rtol in every phase ("uniform"). For each run: steps, RHS
+// evaluations, median CPU time per jump, and the relative error of the summary numbers against a
+// reference run (dopri5, rtol 1e-12, atol 1e-14 in every phase).
 //
 // usage: work_precision [out.csv] [min_seconds_per_cell] [integrator]
 //        (default data/work_precision.csv, 0.2, all integrators; "-" as out.csv writes no file)
@@ -42,6 +44,7 @@ const Key kKeys[] = {{"thrust_start", &Summary::thrust_start},
 struct Integ {
   const char* name;
   Integrator value;
+  bool uniform;  // tol_scale 1 in every phase
 };
 
 }  // namespace
@@ -57,24 +60,28 @@ int main(int argc, char** argv) {
   pref.sim.integrator = Integrator::dopri5;
   pref.sim.rtol = 1e-12;
   pref.sim.atol = 1e-14;
+  pref.sim.tol_scale = {1.0, 1.0, 1.0, 1.0};
   const Result ref = simulate(pref);
   if (ref.status != Status::ok) {
     std::fprintf(stderr, "reference run failed: %s\n", ref.message.c_str());
     return 1;
   }
 
-  const std::vector<Integ> integs = {{"dopri5", Integrator::dopri5},
-                                     {"bulirsch_stoer", Integrator::bulirsch_stoer},
-                                     {"rosenbrock4", Integrator::rosenbrock4},
-                                     {"rosenbrock4_eigen", Integrator::rosenbrock4_eigen},
-                                     {"rodas5p", Integrator::rodas5p}};
+  const std::vector<Integ> integs = {{"dopri5", Integrator::dopri5, false},
+                                     {"bulirsch_stoer", Integrator::bulirsch_stoer, false},
+                                     {"rosenbrock4", Integrator::rosenbrock4, false},
+                                     {"rosenbrock4_eigen", Integrator::rosenbrock4_eigen, false},
+                                     {"rosenbrock4_eigen", Integrator::rosenbrock4_eigen, true},
+                                     {"rodas5p", Integrator::rodas5p, false},
+                                     {"rodas5p", Integrator::rodas5p, true}};
   std::FILE* f = std::fopen(out == "-" ? "/dev/null" : out.c_str(), "w");
   if (!f) {
     std::perror(out.c_str());
     return 1;
   }
   std::fprintf(f,
-               "integrator,rtol,atol,status,steps,rhs_evals,cpu_us_per_jump,rel_err_max_com_rise,"
+               "integrator,rtol,atol,phase_scales,status,steps,rhs_evals,cpu_us_per_jump,"
+               "rel_err_max_com_rise,"
                "rel_err_energy_total,rel_err_max_summary,worst_key\n");
   std::printf(
       "| integrator | rtol | steps | RHS evals | CPU µs/jump | rel err max_com_rise | "
@@ -86,6 +93,7 @@ int main(int argc, char** argv) {
       p.sim.integrator = in.value;
       p.sim.rtol = std::pow(10.0, -e);
       p.sim.atol = p.sim.rtol / 100.0;
+      if (in.uniform) p.sim.tol_scale = {1.0, 1.0, 1.0, 1.0};
       // Median of repeated runs, at least 3 and at least min_s seconds in all.
       std::vector<double> times;
       Result r;
@@ -106,19 +114,21 @@ int main(int argc, char** argv) {
       }
       const double e_rise = rel(s.max_com_rise, ref.summary.max_com_rise);
       const double e_W = rel(s.W_total, ref.summary.W_total);
-      std::fprintf(f, "%s,%.0e,%.0e,%s,%lld,%lld,%.1f,%.3e,%.3e,%.3e,%s\n", in.name, p.sim.rtol,
-                   p.sim.atol, std::string(status_name(r.status)).c_str(),
-                   static_cast<long long>(s.steps), static_cast<long long>(s.rhs_evals), med_us,
-                   e_rise, e_W, worst, worst_key);
-      std::printf("| %s | 1e-%d | %lld | %lld | %.0f | %.1e | %.1e | %.1e (%s)%s%s |\n", in.name, e,
-                  static_cast<long long>(s.steps), static_cast<long long>(s.rhs_evals), med_us,
-                  e_rise, e_W, worst, worst_key, r.status == Status::ok ? "" : " ",
+      std::fprintf(f, "%s,%.0e,%.0e,%s,%s,%lld,%lld,%.1f,%.3e,%.3e,%.3e,%s\n", in.name, p.sim.rtol,
+                   p.sim.atol, in.uniform ? "uniform" : "default",
+                   std::string(status_name(r.status)).c_str(), static_cast<long long>(s.steps),
+                   static_cast<long long>(s.rhs_evals), med_us, e_rise, e_W, worst, worst_key);
+      std::printf("| %s%s | 1e-%d | %lld | %lld | %.0f | %.1e | %.1e | %.1e (%s)%s%s |\n", in.name,
+                  in.uniform ? " (uniform)" : "", e, static_cast<long long>(s.steps),
+                  static_cast<long long>(s.rhs_evals), med_us, e_rise, e_W, worst, worst_key,
+                  r.status == Status::ok ? "" : " ",
                   r.status == Status::ok ? "" : status_name(r.status).data());
       std::fflush(stdout);
     }
   }
   std::fclose(f);
-  std::printf("\nreference: dopri5 rtol 1e-12 atol 1e-14; atol = rtol/100; written %s\n",
-              out.c_str());
+  std::printf(
+      "\nreference: dopri5 rtol 1e-12 atol 1e-14 in every phase; atol = rtol/100; written %s\n",
+      out.c_str());
   return 0;
 }

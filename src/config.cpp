@@ -189,9 +189,20 @@ std::vector<Entry> build_table() {
     };
     t.push_back(std::move(e));
   }
-  sim("rtol", "", "relative error tolerance of the stepper", 0, 1, true, true, &SimOptions::rtol);
-  sim("atol", "", "absolute error tolerance of the stepper (state units)", 0, 1, true, true,
-      &SimOptions::atol);
+  sim("rtol", "", "relative error tolerance of the stepper (times the phase's tol_scale)", 0, 1,
+      true, true, &SimOptions::rtol);
+  sim("atol", "", "absolute error tolerance of the stepper (state units; times tol_scale)", 0, 1,
+      true, true, &SimOptions::atol);
+  auto scale = [&](std::string phase, std::string meaning, double ToleranceScale::*field) {
+    t.push_back(number("simulation.tol_scale." + phase, "",
+                       "factor of rtol and atol " + std::move(meaning), 0, 1e6, true, false,
+                       [field](Params& x) -> double& { return x.sim.tol_scale.*field; }));
+  };
+  scale("crouch", "in the crouch", &ToleranceScale::crouch);
+  scale("thrust", "in the thrust (it sets the take-off state the summary depends on most)",
+        &ToleranceScale::thrust);
+  scale("flight", "in the flight (ascent and descent)", &ToleranceScale::flight);
+  scale("straighten", "from touchdown to t_end", &ToleranceScale::straighten);
   sim("sample_rate", "Hz", "rows of timeseries.csv per second (events always get a row)", 0, 1e7,
       true, false, &SimOptions::sample_rate);
   sim("max_step", "s", "largest integration step", 0, kInf, true, true, &SimOptions::max_step);
@@ -629,6 +640,17 @@ void validate_marked(const Params& p, const std::string& source, const Marks& ma
   link("shin", p.biped.shin);
   link("thigh", p.biped.thigh);
   link("trunk", p.biped.trunk);
+  // Each phase's tolerances (rtol, atol times its scale) must stay in rtol's and atol's range.
+  const std::pair<const char*, double> scales[] = {{"crouch", p.sim.tol_scale.crouch},
+                                                   {"thrust", p.sim.tol_scale.thrust},
+                                                   {"flight", p.sim.tol_scale.flight},
+                                                   {"straighten", p.sim.tol_scale.straighten}};
+  for (const auto& [phase, k] : scales)
+    if (!(k * p.sim.rtol < 1.0 && k * p.sim.atol < 1.0))
+      fail(fmt::format("simulation.tol_scale.{}", phase), k,
+           fmt::format("too large: the phase's tolerances (simulation.rtol = {}, simulation.atol "
+                       "= {}, times the scale) must stay below 1",
+                       p.sim.rtol, p.sim.atol));
   if (!(p.control.crouch_knee_angle < p.control.straight_knee_angle))
     fail("control.crouch.knee_angle", p.control.crouch_knee_angle,
          fmt::format("must be below control.straight_knee_angle = {} rad (the knee bends to "

@@ -434,10 +434,15 @@ namespace {
 template <class Stepper>
 class Runner {
  public:
-  Runner(const Params& params, Stepper stepper, const SampleSink& sink)
+  // make(options, scale): a stepper with the tolerances of `options` times `scale`.
+  using MakeStepper = Stepper (*)(const SimOptions&, double);
+
+  Runner(const Params& params, MakeStepper make, const SampleSink& sink)
       : params_(params),
         model_(make_model(params.biped)),
-        stepper_(std::move(stepper)),
+        make_stepper_(make),
+        tol_scale_(tolerance_scale(params.sim, Phase::crouch)),
+        stepper_(make(params.sim, tol_scale_)),
         sink_(sink) {
     ctx_ = PhaseContext{&model_, &params_, Phase::crouch, false};
   }
@@ -577,6 +582,10 @@ class Runner {
     for (Guard g : guards_) g0_[static_cast<int>(g)] = guard_value(g, ctx_, x, &pt);
     for (int k = 0; k < 2; ++k) pr_.P[k] = drive_power_of(k, pt);  // the new phase's powers
     system_.has_cached = system_.has_point = false;  // the phase (and so f) may have changed
+    if (const double scale = tolerance_scale(params_.sim, ctx_.phase); scale != tol_scale_) {
+      tol_scale_ = scale;  // a new stepper: odeint's keep their tolerances from construction
+      stepper_ = make_stepper_(params_.sim, scale);
+    }
     stepper_.initialize(x, t, dt0 > 0.0 ? dt0 : restart_dt_);
     scale_works();
     return pt;
@@ -1087,6 +1096,8 @@ class Runner {
 
   const Params& params_;
   Model model_;
+  MakeStepper make_stepper_;
+  double tol_scale_;  // that of stepper_'s tolerances
   Stepper stepper_;
   const SampleSink& sink_;
   PhaseContext ctx_{};
@@ -1110,32 +1121,57 @@ constexpr std::array<int, 10> kMoving = {0, 1, 2, 4, 5, 6, 7, 9, 10, 11};
 template <class F>
 Result with_runner(const Params& params, const SampleSink& sink, F f) {
   namespace odeint = boost::numeric::odeint;
-  const SimOptions& o = params.sim;
-  switch (o.integrator) {
+  switch (params.sim.integrator) {
     case Integrator::bulirsch_stoer: {
       using Stepper = odeint::bulirsch_stoer_dense_out<State>;
-      Runner<Stepper> r(params, Stepper(o.atol, o.rtol, 1.0, 1.0, o.max_step), sink);
+      Runner<Stepper> r(
+          params,
+          [](const SimOptions& o, double k) {
+            return Stepper(k * o.atol, k * o.rtol, 1.0, 1.0, o.max_step);
+          },
+          sink);
       return f(r);
     }
     case Integrator::rosenbrock4: {
-      Runner<Rosenbrock4Stepper> r(params, Rosenbrock4Stepper(o.atol, o.rtol, o.max_step), sink);
+      Runner<Rosenbrock4Stepper> r(
+          params,
+          [](const SimOptions& o, double k) {
+            return Rosenbrock4Stepper(k * o.atol, k * o.rtol, o.max_step);
+          },
+          sink);
       return f(r);
     }
     case Integrator::rosenbrock4_eigen: {
       using Stepper = Packed<Rosenbrock4Fixed<10, 4>, kStateSize, kMoving>;
-      Runner<Stepper> r(params, Stepper(o.atol, o.rtol, o.max_step, kStateSize), sink);
+      Runner<Stepper> r(
+          params,
+          [](const SimOptions& o, double k) {
+            return Stepper(k * o.atol, k * o.rtol, o.max_step, kStateSize);
+          },
+          sink);
       return f(r);
     }
     case Integrator::rodas5p: {
       using Stepper = Packed<Rodas5PFixed<10, 4>, kStateSize, kMoving>;
-      Runner<Stepper> r(params, Stepper(o.atol, o.rtol, o.max_step, kStateSize), sink);
+      Runner<Stepper> r(
+          params,
+          [](const SimOptions& o, double k) {
+            return Stepper(k * o.atol, k * o.rtol, o.max_step, kStateSize);
+          },
+          sink);
       return f(r);
     }
     case Integrator::dopri5:
     default: {
-      auto stepper = odeint::make_dense_output(o.atol, o.rtol, o.max_step,
-                                               odeint::runge_kutta_dopri5<State>());
-      Runner<decltype(stepper)> r(params, stepper, sink);
+      using Stepper =
+          decltype(odeint::make_dense_output(1.0, 1.0, 1.0, odeint::runge_kutta_dopri5<State>()));
+      Runner<Stepper> r(
+          params,
+          [](const SimOptions& o, double k) {
+            return odeint::make_dense_output(k * o.atol, k * o.rtol, o.max_step,
+                                             odeint::runge_kutta_dopri5<State>());
+          },
+          sink);
       return f(r);
     }
   }
@@ -1148,6 +1184,9 @@ Params with_post_crouch_of(Params params, const Params& from) {
   params.control.straight_knee_angle = from.control.straight_knee_angle;
   params.control.torque_limit = from.control.torque_limit;
   params.sim.contact = from.sim.contact;
+  params.sim.tol_scale.thrust = from.sim.tol_scale.thrust;
+  params.sim.tol_scale.flight = from.sim.tol_scale.flight;
+  params.sim.tol_scale.straighten = from.sim.tol_scale.straighten;
   return params;
 }
 
@@ -1161,6 +1200,21 @@ const Params& CrouchCheckpoint::params() const { return data_->params; }
 
 // (+0 and −0 compare equal here; they give the same crouch, since a parameter enters it only
 // through products and sums with non-zero terms.)
+double tolerance_scale(const SimOptions& o, Phase p) {
+  switch (p) {
+    case Phase::crouch:
+      return o.tol_scale.crouch;
+    case Phase::thrust:
+      return o.tol_scale.thrust;
+    case Phase::flight_ascent:
+    case Phase::flight_descent:
+      return o.tol_scale.flight;
+    case Phase::straighten:
+      return o.tol_scale.straighten;
+  }
+  return 1.0;
+}
+
 bool shares_crouch(const Params& a, const Params& b) { return with_post_crouch_of(a, b) == b; }
 
 CrouchCheckpoint run_crouch(const Params& params) {

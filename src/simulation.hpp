@@ -27,13 +27,27 @@ enum class ContactModel {
   unilateral,  // the biped may leave the ground again (a new flight and touchdown)
 };
 
+// Each phase integrates with rtol and atol times its scale. The thrust decides the take-off state,
+// which the flight carries to the apex: the summary's most sensitive numbers (the CoM rise, a
+// difference of two heights, amplifies the error of y_G tenfold) are set there. The other phases
+// take a 3× looser tolerance: 12 % fewer steps, and the worst summary error of the paper's jump
+// goes from 1.6e-7 to 2.5e-7 (README, work–precision).
+struct ToleranceScale {
+  double crouch = 3.0;
+  double thrust = 1.0;
+  double flight = 3.0;      // ascent and descent
+  double straighten = 3.0;  // from touchdown to t_end
+  bool operator==(const ToleranceScale&) const = default;
+};
+
 struct SimOptions {
   double t_end = 1.8;  // s
   // Default chosen from the work–precision table (README): the cheapest setting whose summary is
   // within 1e-6 of an rtol 1e-12 run.
   Integrator integrator = Integrator::rodas5p;
-  double rtol = 1.0e-7;         // relative tolerance of the stepper
-  double atol = 1.0e-9;         // absolute tolerance of the stepper
+  double rtol = 1.0e-7;         // relative tolerance of the stepper (times tol_scale)
+  double atol = 1.0e-9;         // absolute tolerance of the stepper (times tol_scale)
+  ToleranceScale tol_scale;     // per phase
   double sample_rate = 1000.0;  // rows of the time series per second, Hz
   double max_step = 0.02;  // largest step, s (guards that cross twice within one step are missed)
   double event_tol = 1.0e-12;        // width of the bracket that locates an event, s
@@ -41,6 +55,9 @@ struct SimOptions {
   ContactModel contact = ContactModel::bilateral;
   bool operator==(const SimOptions&) const = default;
 };
+
+// The factor of rtol and atol in phase p.
+double tolerance_scale(const SimOptions& o, Phase p);
 
 // Everything a run needs: constant for its whole duration.
 struct Params {
@@ -147,7 +164,8 @@ Result simulate(const Params& params, const SampleSink& sink = {});
 
 // The run up to the crouch → thrust switch, kept to be continued. Nothing before the switch
 // depends on the parameters that act only after it (thrust_torque, touchdown_knee_angle,
-// straight_knee_angle, torque_limit, landing contact), so runs that differ only in those share
+// straight_knee_angle, torque_limit, landing contact, the tolerance scales of the later phases),
+// so runs that differ only in those share
 // their crouch: a sweep over Γbp integrates it once instead of at every point (it is about 25 % of
 // a paper jump's work). Immutable; copies share one state, and threads may use it at once.
 class CrouchCheckpoint {

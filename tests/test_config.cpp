@@ -110,6 +110,9 @@ const BadCase kBadCases[] = {
   {"ZeroEndTime", "simulation:\n  t_end: 0\n", {"simulation.t_end"}},
   {"ToleranceOne", "simulation:\n  rtol: 1\n", {"simulation.rtol = '1'", "(0, 1)"}},
   {"ToleranceZero", "simulation:\n  atol: 0\n", {"simulation.atol = '0'", "(0, 1)"}},
+  {"ZeroToleranceScale", "simulation:\n  tol_scale: {flight: 0}\n", {"simulation.tol_scale.flight = '0'", "(0, 1000000]"}},
+  {"UnknownPhaseScale", "simulation:\n  tol_scale: {landing: 2}\n", {"simulation.tol_scale.landing", "unknown key"}},
+  {"ScaleTooLargeForRtol", "simulation:\n  rtol: 1.0e-3\n  tol_scale:\n    straighten: 2000\n", {"simulation.tol_scale.straighten = '2000'", "simulation.rtol = 0.001", "must stay below 1"}, 4},
   {"ZeroMaxStep", "simulation:\n  max_step: 0\n", {"simulation.max_step", "> 0 s"}},
   {"ZeroMaxSteps", "simulation:\n  max_steps: 0\n", {"simulation.max_steps = '0'", "[1, 1e12]"}},
   {"UnknownIntegrator", "simulation:\n  integrator: euler\n", {"simulation.integrator = 'euler'", "dopri5 | bulirsch_stoer"}},
@@ -149,6 +152,20 @@ TEST(Config, PartialFileKeepsTheDefaultsAndEmptySectionsAreAllowed) {
   EXPECT_EQ(p.control.thrust_torque, 600.0);
   EXPECT_EQ(p.control.kp, Params{}.control.kp);
   EXPECT_NO_THROW(load_config_string("{}", "t.yaml"));
+}
+
+TEST(Config, ToleranceScalesAreReadPerPhase) {
+  const Params p = load_config_string(
+      "simulation:\n  rtol: 1.0e-8\n  tol_scale: {thrust: 0.5, straighten: 10}\n", "t.yaml");
+  EXPECT_EQ(p.sim.rtol, 1e-8);
+  EXPECT_EQ(p.sim.tol_scale.thrust, 0.5);
+  EXPECT_EQ(p.sim.tol_scale.straighten, 10.0);
+  EXPECT_EQ(p.sim.tol_scale.crouch, ToleranceScale{}.crouch);  // the others keep their defaults
+  EXPECT_EQ(tolerance_scale(p.sim, Phase::flight_descent), ToleranceScale{}.flight);
+  EXPECT_EQ(tolerance_scale(p.sim, Phase::straighten), 10.0);
+  Params q = p;
+  set_value(q, "simulation.tol_scale.flight", "1", "--set");
+  EXPECT_EQ(tolerance_scale(q.sim, Phase::flight_ascent), 1.0);
 }
 
 TEST(Config, AcceptedNumberSpellings) {

@@ -482,6 +482,9 @@ TEST(CrouchCheckpoint, SharesTheCrouchOnlyAcrossPostCrouchParameters) {
   b.control.straight_knee_angle = 3.0;
   b.control.torque_limit = 900;
   b.sim.contact = ContactModel::unilateral;
+  b.sim.tol_scale.thrust = 0.5;
+  b.sim.tol_scale.flight = 10;
+  b.sim.tol_scale.straighten = 1;
   EXPECT_TRUE(shares_crouch(b, a));
   for (auto change : std::vector<void (*)(Params&)>{
            [](Params& p) { p.control.kp = 30000; },
@@ -490,7 +493,7 @@ TEST(CrouchCheckpoint, SharesTheCrouchOnlyAcrossPostCrouchParameters) {
            [](Params& p) { p.springs.k_knee = 50; }, [](Params& p) { p.springs.k_hip = 50; },
            [](Params& p) { p.biped.trunk.mass = 50; }, [](Params& p) { p.sim.rtol = 1e-8; },
            [](Params& p) { p.sim.integrator = Integrator::dopri5; },
-           [](Params& p) { p.sim.t_end = 1.0; }}) {
+           [](Params& p) { p.sim.tol_scale.crouch = 1; }, [](Params& p) { p.sim.t_end = 1.0; }}) {
     Params c = b;
     change(c);
     EXPECT_FALSE(shares_crouch(c, a));
@@ -516,7 +519,10 @@ TEST(CrouchCheckpoint, ContinuedRunIsTheFullRunByteForByte) {
              [](Params& p) { p.control.thrust_torque = 100; },  // no take-off
              [](Params& p) { p.control.touchdown_knee_angle = 2.4; },
              [](Params& p) { p.control.torque_limit = 700; },
-             [](Params& p) { p.sim.contact = ContactModel::unilateral; }}) {
+             [](Params& p) { p.sim.contact = ContactModel::unilateral; },
+             [](Params& p) {
+               p.sim.tol_scale = {3.0, 0.5, 10.0, 1.0};
+             }}) {
       Params p = base;
       change(p);
       const Result full = simulate(p), continued = simulate(p, ck);

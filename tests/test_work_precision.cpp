@@ -10,14 +10,19 @@
 namespace jumpsim {
 namespace {
 
-// The paper jump (Params defaults are configs/paper.yaml) with one integrator and tolerance.
-Result run(Integrator integ, double rtol, double atol) {
+// The paper jump (Params defaults are configs/paper.yaml) with one integrator and tolerance, with
+// the default per-phase tolerance scales or with rtol and atol in every phase (uniform).
+Result run(Integrator integ, double rtol, double atol, bool uniform = false) {
   Params p;
   p.sim.integrator = integ;
   p.sim.rtol = rtol;
   p.sim.atol = atol;
+  if (uniform) p.sim.tol_scale = {1.0, 1.0, 1.0, 1.0};
   return simulate(p);
 }
+
+// The tightest run, the reference of the accuracy checks: rtol 1e-12 in every phase.
+Result reference(Integrator integ = Integrator::rodas5p) { return run(integ, 1e-12, 1e-14, true); }
 
 double rel(double a, double b) { return std::abs(a - b) / std::abs(b); }
 
@@ -65,7 +70,7 @@ INSTANTIATE_TEST_SUITE_P(Integrators, EachIntegrator,
 TEST(WorkPrecision, EventTimesConvergeAsRtolTightens) {
   for (Integrator integ :
        {Integrator::dopri5, Integrator::rosenbrock4_eigen, Integrator::rodas5p}) {
-    const Result ref = run(integ, 1e-11, 1e-13);
+    const Result ref = run(integ, 1e-11, 1e-13, true);
     const Result loose = run(integ, 1e-6, 1e-8);
     const Result tight = run(integ, 1e-9, 1e-11);
     ASSERT_EQ(ref.status, Status::ok);
@@ -86,7 +91,7 @@ TEST(WorkPrecision, EventTimesConvergeAsRtolTightens) {
 // The accuracy target, at the default settings (Params{} = configs/paper.yaml): every
 // summary key within 1e-6 relative of a run at rtol 1e-12.
 TEST(WorkPrecision, DefaultIsWithinOnePpmOfATightRun) {
-  const Result ref = run(Integrator::rodas5p, 1e-12, 1e-14);
+  const Result ref = reference();
   const Result def = simulate(Params{});
   ASSERT_EQ(ref.status, Status::ok);
   ASSERT_EQ(def.status, Status::ok);
@@ -96,19 +101,58 @@ TEST(WorkPrecision, DefaultIsWithinOnePpmOfATightRun) {
 
 // W integrates |P| (24), which has kinks where a drive power changes sign: a step across one would
 // make W's error O(h²) there. The run restarts at each sign change, and W then converges like the
-// states: at rtol 1e-8 within 3e-9 of the rtol 1e-12 run (without the restarts: 1.1e-7 for
-// rodas5p, 7e-9 for rosenbrock4_eigen), and tighter than at rtol 1e-6.
+// states: at rtol 1e-8 (in every phase) within 3e-9 of the rtol 1e-12 run (without the restarts:
+// 1.1e-7 for rodas5p, 7e-9 for rosenbrock4_eigen), and tighter than at rtol 1e-6.
 TEST(WorkPrecision, EnergyConvergesAcrossSignChangesOfThePower) {
-  const Result ref = run(Integrator::rodas5p, 1e-12, 1e-14);
+  const Result ref = reference();
   ASSERT_EQ(ref.status, Status::ok);
   for (Integrator integ : {Integrator::rosenbrock4_eigen, Integrator::rodas5p}) {
-    const Result loose = run(integ, 1e-6, 1e-8), tight = run(integ, 1e-8, 1e-10);
+    const Result loose = run(integ, 1e-6, 1e-8, true), tight = run(integ, 1e-8, 1e-10, true);
     ASSERT_EQ(tight.status, Status::ok);
     const double e_loose = rel(loose.summary.W_total, ref.summary.W_total);
     const double e_tight = rel(tight.summary.W_total, ref.summary.W_total);
     EXPECT_LT(e_tight, 3e-9) << "integrator " << static_cast<int>(integ);
     EXPECT_GT(e_loose, e_tight) << "integrator " << static_cast<int>(integ);
   }
+}
+
+// simulation.tol_scale: each phase integrates with rtol and atol times its own scale, and nothing
+// before that phase changes with it. The default (3 outside the thrust) takes fewer steps than the
+// same rtol in every phase, within the accuracy target (DefaultIsWithinOnePpmOfATightRun).
+TEST(WorkPrecision, EachPhaseTakesItsOwnToleranceScale) {
+  auto with = [](double ToleranceScale::*field, double k) {
+    Params p;
+    p.sim.tol_scale = {1.0, 1.0, 1.0, 1.0};
+    p.sim.tol_scale.*field = k;
+    return simulate(p);
+  };
+  const Result uniform = with(&ToleranceScale::thrust, 1.0);
+  const Result straighten = with(&ToleranceScale::straighten, 10.0);
+  const Result flight = with(&ToleranceScale::flight, 10.0);
+  const Result thrust = with(&ToleranceScale::thrust, 10.0);
+  const Result crouch = with(&ToleranceScale::crouch, 10.0);
+  for (const Result* r : {&uniform, &straighten, &flight, &thrust, &crouch})
+    ASSERT_EQ(r->status, Status::ok) << r->message;
+  auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  const Summary &u = uniform.summary, &s = straighten.summary, &f = flight.summary,
+                &th = thrust.summary, &c = crouch.summary;
+  // Up to touchdown the straightening's scale changes nothing; after it, the step count.
+  EXPECT_TRUE(same(s.touchdown, u.touchdown) && same(s.max_com_rise, u.max_com_rise));
+  EXPECT_LT(s.steps, u.steps);
+  EXPECT_FALSE(same(s.W_total, u.W_total));
+  // The flight's: nothing up to take-off, then the apex.
+  EXPECT_TRUE(same(f.takeoff, u.takeoff));
+  EXPECT_FALSE(same(f.apex, u.apex));
+  // The thrust's: nothing up to the switch, then the take-off.
+  EXPECT_TRUE(same(th.thrust_start, u.thrust_start));
+  EXPECT_FALSE(same(th.takeoff, u.takeoff));
+  // The crouch's: the switch itself.
+  EXPECT_FALSE(same(c.thrust_start, u.thrust_start));
+  for (const Summary* x : {&s, &f, &th, &c}) EXPECT_LT(x->steps, u.steps);
+
+  const Result def = simulate(Params{});
+  ASSERT_EQ(def.status, Status::ok);
+  EXPECT_LT(def.summary.steps, u.steps);
 }
 
 TEST(WorkPrecision, SameParamsGiveABitwiseIdenticalSummary) {
