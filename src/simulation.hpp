@@ -30,8 +30,8 @@ enum class ContactModel {
 // Each phase integrates with rtol and atol times its scale. The thrust decides the take-off state,
 // which the flight carries to the apex: the summary's most sensitive numbers (the CoM rise, a
 // difference of two heights, amplifies the error of y_G tenfold) are set there. The other phases
-// take a 3× looser tolerance: 12 % fewer steps, and the worst summary error of the paper's jump
-// goes from 1.6e-7 to 2.5e-7 (README, work–precision).
+// take a 3× looser tolerance: 11 % fewer steps on the paper's jump, whose worst summary error goes
+// from 1.6e-7 to 2.2e-7 (README, work–precision).
 struct ToleranceScale {
   double crouch = 3.0;
   double thrust = 1.0;
