@@ -1198,8 +1198,6 @@ Result simulate(const Params& params, const SampleSink& sink) {
 
 const Params& CrouchCheckpoint::params() const { return data_->params; }
 
-// (+0 and −0 compare equal here; they give the same crouch, since a parameter enters it only
-// through products and sums with non-zero terms.)
 double tolerance_scale(const SimOptions& o, Phase p) {
   switch (p) {
     case Phase::crouch:
@@ -1215,6 +1213,8 @@ double tolerance_scale(const SimOptions& o, Phase p) {
   return 1.0;
 }
 
+// (+0 and −0 compare equal here; they give the same crouch, since a parameter enters it only
+// through products and sums with non-zero terms.)
 bool shares_crouch(const Params& a, const Params& b) { return with_post_crouch_of(a, b) == b; }
 
 CrouchCheckpoint run_crouch(const Params& params) {

@@ -165,9 +165,9 @@ Result simulate(const Params& params, const SampleSink& sink = {});
 // The run up to the crouch → thrust switch, kept to be continued. Nothing before the switch
 // depends on the parameters that act only after it (thrust_torque, touchdown_knee_angle,
 // straight_knee_angle, torque_limit, landing contact, the tolerance scales of the later phases),
-// so runs that differ only in those share
-// their crouch: a sweep over Γbp integrates it once instead of at every point (it is about 25 % of
-// a paper jump's work). Immutable; copies share one state, and threads may use it at once.
+// so runs that differ only in those share their crouch: a sweep over Γbp integrates it once
+// instead of at every point (it is about 25 % of a paper jump's work). Immutable; copies share one
+// state, and threads may use it at once.
 class CrouchCheckpoint {
  public:
   const Params& params() const;  // the parameters it was run with

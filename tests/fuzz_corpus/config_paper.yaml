@@ -27,6 +27,7 @@ simulation:
   integrator: rodas5p                # rodas5p | rosenbrock4_eigen | rosenbrock4 | dopri5 | bulirsch_stoer
   rtol: 1.0e-7
   atol: 1.0e-9
+  tol_scale: {crouch: 3, thrust: 1, flight: 3, straighten: 3}   # rtol and atol × this, per phase
   sample_rate: 1000                  # Hz, rows of timeseries.csv (events always get a row)
   max_step: 0.02                     # s, largest step
   max_steps: 2000000                 # step-count limit
