@@ -100,9 +100,10 @@ TEST(WorkPrecision, DefaultIsWithinOnePpmOfATightRun) {
 }
 
 // W integrates |P| (24), which has kinks where a drive power changes sign: a step across one would
-// make W's error O(h²) there. The run restarts at each sign change, and W then converges like the
-// states: at rtol 1e-8 (in every phase) within 3e-9 of the rtol 1e-12 run (without the restarts:
-// 1.1e-7 for rodas5p, 7e-9 for rosenbrock4_eigen), and tighter than at rtol 1e-6.
+// make W's error O(h²) there. W is the total variation of the smooth signed works, split at each
+// sign change inside a step, and converges like the states: at rtol 1e-8 (in every phase) within
+// 3e-9 of the rtol 1e-12 run (stepping across the kinks: 1.1e-7 for rodas5p, 7e-9 for
+// rosenbrock4_eigen), and tighter than at rtol 1e-6.
 TEST(WorkPrecision, EnergyConvergesAcrossSignChangesOfThePower) {
   const Result ref = reference();
   ASSERT_EQ(ref.status, Status::ok);
