@@ -62,18 +62,24 @@ row "jump, rosenbrock4_eigen, rtol 1e-7"   "$(fmt BM_jump/rosenbrock4_eigen_defa
 row "jump, rosenbrock4_eigen, rtol 1e-10"  "$(fmt BM_jump/rosenbrock4_eigen_rtol1e_10)"
 row "CLI jumpsim run paper.yaml"           "$(cli with_csv)"
 row "CLI jumpsim run paper.yaml --no-timeseries" "$(cli no_csv --no-timeseries)"
-# CPU time (task-clock) of the CLI, median of $runs, when perf is installed.
+# CPU time (task-clock) of the CLI when perf is installed: with and without the CSV, interleaved
+# run by run (the VM's speed drifts, so the ratio is taken within one loop), medians of $runs.
 if command -v perf >/dev/null && perf stat -x, -e task-clock true >/dev/null 2>&1; then
-  cpu() {  # label, extra args
-    local ts=()
-    for ((i = 0; i < runs; i++)); do
-      ts+=($(perf stat -x, -e task-clock "$build/jumpsim" run configs/paper.yaml -q -o "$tmp/out" "$@" \
-        2>&1 >/dev/null | awk -F, '/task-clock/ {print $1}'))
-    done
-    printf '%s\n' "${ts[@]}" | sort -g | awk '{v[NR]=$1} END {printf "%.2f ms", v[int((NR+1)/2)]}'
+  cpu_once() {  # extra args → task-clock in ms
+    perf stat -x, -e task-clock "$build/jumpsim" run configs/paper.yaml -q -o "$tmp/out" "$@" \
+      2>&1 >/dev/null | awk -F, '/task-clock/ {print $1}'
   }
-  row "CLI CPU (perf stat task-clock), with CSV"  "$(cpu)"
-  row "CLI CPU, --no-timeseries"                  "$(cpu --no-timeseries)"
+  median() { sort -g | awk '{v[NR]=$1} END {printf "%.2f", v[int((NR+1)/2)]}'; }
+  with=() without=()
+  for ((i = 0; i < runs; i++)); do
+    with+=("$(cpu_once)")
+    without+=("$(cpu_once --no-timeseries)")
+  done
+  mw=$(printf '%s\n' "${with[@]}" | median)
+  mo=$(printf '%s\n' "${without[@]}" | median)
+  row "CLI CPU (perf stat task-clock), with CSV"  "$mw ms"
+  row "CLI CPU, --no-timeseries"                  "$mo ms"
+  row "  the CSV adds (ratio of the medians)"     "$(awk -v a="$mw" -v b="$mo" 'BEGIN {printf "%+.1f %%", 100 * (a / b - 1)}')"
 fi
 if [[ -x bench/bench_sweep.sh ]]; then
   echo
