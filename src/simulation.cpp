@@ -1117,6 +1117,19 @@ class Runner {
 constexpr std::size_t kStateSize = std::tuple_size_v<State>;
 constexpr std::array<int, 10> kMoving = {0, 1, 2, 4, 5, 6, 7, 9, 10, 11};
 
+// Calls f(runner) with the Runner of an implicit stepper Inner on the moving entries (Packed).
+template <class Inner, class F>
+Result with_packed_runner(const Params& params, const SampleSink& sink, F f) {
+  using Stepper = Packed<Inner, kStateSize, kMoving>;
+  Runner<Stepper> r(
+      params,
+      [](const SimOptions& o, double k) {
+        return Stepper(k * o.atol, k * o.rtol, o.max_step, kStateSize);
+      },
+      sink);
+  return f(r);
+}
+
 // Calls f(runner) with the Runner of params.sim.integrator.
 template <class F>
 Result with_runner(const Params& params, const SampleSink& sink, F f) {
@@ -1141,26 +1154,10 @@ Result with_runner(const Params& params, const SampleSink& sink, F f) {
           sink);
       return f(r);
     }
-    case Integrator::rosenbrock4_eigen: {
-      using Stepper = Packed<Rosenbrock4Fixed<10, 4>, kStateSize, kMoving>;
-      Runner<Stepper> r(
-          params,
-          [](const SimOptions& o, double k) {
-            return Stepper(k * o.atol, k * o.rtol, o.max_step, kStateSize);
-          },
-          sink);
-      return f(r);
-    }
-    case Integrator::rodas5p: {
-      using Stepper = Packed<Rodas5PFixed<10, 4>, kStateSize, kMoving>;
-      Runner<Stepper> r(
-          params,
-          [](const SimOptions& o, double k) {
-            return Stepper(k * o.atol, k * o.rtol, o.max_step, kStateSize);
-          },
-          sink);
-      return f(r);
-    }
+    case Integrator::rosenbrock4_eigen:
+      return with_packed_runner<Rosenbrock4Fixed<10, 4>>(params, sink, f);
+    case Integrator::rodas5p:
+      return with_packed_runner<Rodas5PFixed<10, 4>>(params, sink, f);
     case Integrator::dopri5:
     default: {
       using Stepper =
