@@ -253,9 +253,9 @@ struct Digits12 {
 };
 
 // Exact: glibc's printf, which rounds the exact binary value half to even (the definition the
-// fast path is tested against). Only for subnormals and for values within ~0.001 of a rounding
-// tie, about one number in 500; "%.11e" needs no heap, and the digits are read past whatever
-// decimal point the locale uses.
+// fast path is tested against). Only below 2^-986 (subnormals included) and for near-ties with
+// decimal exponents outside −20 … 48, none of which a jump produces; "%.11e" needs no heap, and
+// the digits are read past whatever decimal point the locale uses.
 [[gnu::noinline, gnu::cold]] Digits12 digits12_exact(double a) noexcept {
   char buf[48];
   std::snprintf(buf, sizeof buf, "%.11e", a);  // d.ddddddddddde±XX[X]
@@ -269,20 +269,23 @@ struct Digits12 {
   return {m, negative ? -x : x};
 }
 
-// The fast path: one multiply by a correctly rounded power of ten (relative error below
-// 2 · 2^-53 = 2.3e-16, so the scaled value r < 1.0000000000003 · 10^12 is within 2.3e-4 of the
-// exact X = a · 10^k), rounded to 10 bits after the point: F = round(1024 r), within 0.74 of
-// 1024 X. Unless F's fraction is exactly 512/1024, 1024 X lies on the same side of the half as F,
-// and rounding F to the nearest multiple of 1024 rounds X correctly; at 512 (X near a tie, one
-// value in 1024, returned as m = 0) the exact path decides. a_bits: the bits of a > 0, biased: its
-// biased exponent, 37 <= biased <= 2046 (the caller sends smaller ones to the exact path), which
-// keeps the table indices in range.
-[[gnu::always_inline]] inline Digits12 digits12_normal(double a, std::uint64_t a_bits,
-                                                       int biased) noexcept {
+// X = a · 10^(11 − x) rounded to 10 bits after the point: F ≈ 1024 X, with its decimal exponent
+// x. One multiply by a correctly rounded power of ten (relative error below 2 · 2^-53 =
+// 2.3e-16, so the scaled value r < 1.0000000000003 · 10^12 is within 2.3e-4 of the exact X),
+// rounded to 10 bits after the point: F = round(1024 r), within 0.74 of 1024 X. a_bits: the bits
+// of a > 0, biased: its biased exponent, 37 <= biased <= 2046 (the callers send smaller ones to
+// the printf path), which keeps the table indices in range.
+struct Scaled12 {
+  std::uint64_t f;
+  int x;
+};
+
+[[gnu::always_inline]] inline Scaled12 scaled12(double a, std::uint64_t a_bits,
+                                                int biased) noexcept {
   // 10^x0 <= a < 2 · 10^(x0 + 1), and x = floor(log10(a)) is x0 or x0 + 1: one comparison with
   // the (rounded) 10^(x0 + 1), as integers (positive doubles order as their bits). Where the
   // rounded power misplaces a, a is within 1.2e-16 of it and r within 1.2e-4 of 10^11 or 10^12,
-  // which the rounding below takes care of.
+  // which the rounding in digits12_normal takes care of.
   const double* const p10 = kPow10Double - kPow10DoubleMin;  // p10[k] = 10^k
   int x = floor_log10_pow2(biased - 1023);                   // x0: -297 <= x0 <= 307
   // Both candidate powers are loaded while the comparison resolves (a short chain to r).
@@ -294,16 +297,73 @@ struct Digits12 {
   const double r = a * std::bit_cast<double>(up ? p10b : p11);
   // 2^42 <= r + 2^42 < 2^43: its mantissa bits hold round(1024 r).
   constexpr double kFixed = 0x1p42;
-  const std::uint64_t f =
-      std::bit_cast<std::uint64_t>(r + kFixed) - std::bit_cast<std::uint64_t>(kFixed);
-  if ((f & 1023) == 512) [[unlikely]]
-    return {0, 0};  // the caller takes the exact path
-  auto m = (f + 512) >> 10;
-  if (m == 1000000000000ull) [[unlikely]] {  // 999999999999.6 -> 10^12 = 1.00000000000 · 10^(x+1)
-    m = 100000000000ull;
-    ++x;
-  }
+  return {std::bit_cast<std::uint64_t>(r + kFixed) - std::bit_cast<std::uint64_t>(kFixed), x};
+}
+
+// m = 10^12 (999999999999.6 rounded up) is 1.00000000000 · 10^(x + 1).
+[[gnu::always_inline]] inline Digits12 carried(std::uint64_t m, int x) noexcept {
+  if (m == 1000000000000ull) [[unlikely]]
+    return {100000000000ull, x + 1};
   return {m, x};
+}
+
+// The fast path. Unless F's fraction is exactly 512/1024, 1024 X lies on the same side of the half
+// as F, and rounding F to the nearest multiple of 1024 rounds X correctly; at 512 (X within 0.0012
+// of a tie, one value in 700 of a jump's time series, returned as m = 0) digits12_near_tie decides.
+[[gnu::always_inline]] inline Digits12 digits12_normal(double a, std::uint64_t a_bits,
+                                                       int biased) noexcept {
+  const Scaled12 s = scaled12(a, a_bits, biased);
+  if ((s.f & 1023) == 512) [[unlikely]]
+    return {0, 0};  // the caller takes the near-tie path
+  return carried((s.f + 512) >> 10, s.x);
+}
+
+// 5^k for 0 <= k <= 37 (5^37 < 2^86).
+constexpr int kPow5Max = 37;
+constexpr auto kPow5 = [] {
+  std::array<uint128, kPow5Max + 1> t{};
+  uint128 v = 1;
+  for (auto& e : t) {
+    e = v;
+    v *= 5;
+  }
+  return t;
+}();
+
+// The sign (−1, 0, +1) of 2X − R, X = a · 10^k exactly, for R within a relative 10^-14 of 2X and
+// R < 2^42; 2 where k is out of this integer comparison's range (k > 31 or k < −37).
+// With a = M · 2^e (M < 2^53), 2X = M · 5^k · 2^(e + k + 1) for k >= 0, and for k < 0 the
+// comparison is that of M · 2^(e + k + 1) with R · 5^−k. Both sides stay below 2^127 (the bounds
+// on k), and they agree to 14 digits, so shifting one by the power of two cannot overflow.
+int compare_twice_with(double a, int k, std::uint64_t R) noexcept {
+  if (k > 31 || k < -kPow5Max) return 2;
+  const auto bits = std::bit_cast<std::uint64_t>(a);
+  const std::uint64_t M = (bits & ((std::uint64_t{1} << 52) - 1)) | (std::uint64_t{1} << 52);
+  const int e = static_cast<int>(bits >> 52) - 1075;  // a normal: a = M · 2^e
+  uint128 lhs = M, rhs = R;
+  if (k >= 0)
+    lhs *= kPow5[static_cast<std::size_t>(k)];
+  else
+    rhs *= kPow5[static_cast<std::size_t>(-k)];
+  const int shift = e + k + 1;  // lhs · 2^shift against rhs
+  if (shift >= 128 || shift <= -128) return 2;
+  if (shift >= 0)
+    lhs <<= shift;
+  else
+    rhs <<= -shift;
+  return lhs < rhs ? -1 : lhs > rhs ? 1 : 0;
+}
+
+// a (normal, 37 <= biased exponent <= 2046) whose scaled value lies within 0.0012 of a tie
+// m0 + 1/2: decided exactly, rounding half to even like printf. Integers decide where
+// compare_twice_with can (decimal exponents −20 … 48); printf decides the rest.
+[[gnu::noinline, gnu::cold]] Digits12 digits12_near_tie(double a) noexcept {
+  const auto a_bits = std::bit_cast<std::uint64_t>(a);
+  const Scaled12 s = scaled12(a, a_bits, static_cast<int>(a_bits >> 52));
+  const std::uint64_t m0 = s.f >> 10;
+  const int c = compare_twice_with(a, 11 - s.x, 2 * m0 + 1);
+  if (c == 2) return digits12_exact(a);
+  return carried(m0 + (c > 0 || (c == 0 && (m0 & 1) != 0) ? 1 : 0), s.x);
 }
 
 // The 3 decimal digits of each v < 1000 as the bytes (values 0..9) of a little-endian word, first
@@ -337,8 +397,13 @@ constexpr auto kDigitValues3 = [] {
   return layout<12>(p, static_cast<char>('0' + (t0 & 0xff)), tail, n, d.x);
 }
 
-// a > 0 near a tie, where the exact path decides the digits (a tail call: the fast path needs no
-// stack frame).
+// a > 0 near a tie, where digits12_near_tie decides the digits (a tail call: the fast path needs
+// no stack frame).
+[[gnu::noinline, gnu::cold]] char* write_g12_near_tie(char* p, double a) noexcept {
+  return put_digits12(p, digits12_near_tie(a));
+}
+
+// a > 0 below 2^-986 (subnormals included), whose digits printf decides.
 [[gnu::noinline, gnu::cold]] char* write_g12_exact(char* p, double a) noexcept {
   return put_digits12(p, digits12_exact(a));
 }
@@ -363,7 +428,7 @@ constexpr auto kDigitValues3 = [] {
   const double a = std::fabs(v);
   const Digits12 d = digits12_normal(a, a_bits, static_cast<int>(biased));
   if (d.m == 0) [[unlikely]]
-    return write_g12_exact(p, a);
+    return write_g12_near_tie(p, a);
   return put_digits12(p, d);
 }
 

@@ -42,8 +42,9 @@ char* write_number(char* p, double v) noexcept;
 // digits of the exact binary value, rounded half to even; fixed notation for decimal exponents in
 // [-4, 12), else d.ddde±XX; trailing zeros and a trailing point dropped), except that 0 and −0
 // print as "0" and every NaN as "nan" ("inf", "-inf" as printf). A double multiply decides the
-// digits; the few values within 0.001 units of the 12th digit of a tie (and those below 2^-986,
-// subnormals included) are decided exactly (glibc's printf). Same room and bounds as write_number.
+// digits; the few values within 0.001 units of the 12th digit of a tie are decided exactly, in
+// 128-bit integers (glibc's printf for decimal exponents outside −20 … 48, and below 2^-986,
+// subnormals included). Same room and bounds as write_number.
 char* write_number_g12(char* p, double v) noexcept;
 
 inline constexpr std::size_t kMaxTimeseriesRowChars = 1024;

@@ -259,6 +259,37 @@ TEST(CsvNumber12, NeighboursOfPowersOfTenAndOfNearTies) {
     ASSERT_TRUE(same_as_printf(up));
     ASSERT_TRUE(same_as_printf(-down));
   }
+  // Near-ties are decided in integers for decimal exponents −20 … 48 and by printf outside: the
+  // decimal ties and their nearest doubles (exact ties where k · 10^e is a double) at every
+  // exponent from well below that range to well above it.
+  for (int x = -40; x <= 70; ++x)
+    for (int i = 0; i < 400; ++i) {
+      const std::uint64_t k = (1000000000000ull + rng() % 9000000000000ull) / 10 * 10 + 5;
+      const double v = std::strtod(fmt::format("{}e{}", k, x - 12).c_str(), nullptr);
+      for (double w : {v, std::nextafter(v, 0.0), std::nextafter(v, HUGE_VAL)}) {
+        ASSERT_TRUE(same_as_printf(w));
+        ASSERT_TRUE(same_as_printf(-w));
+      }
+    }
+  // Exact ties, half to even: K · 10^-n = t / 2^n for K = t · 5^n of 13 digits (t odd, so K ends
+  // in 5), n = 1 … 18, and K · 10^n for n = 0 … 3 (integers below 2^53).
+  for (int n = 1; n <= 18; ++n) {
+    std::uint64_t p5 = 1;
+    for (int j = 0; j < n; ++j) p5 *= 5;
+    const std::uint64_t t_lo = 1000000000000ull / p5 + 1, t_hi = 10000000000000ull / p5;
+    for (int i = 0; i < 400 && t_lo < t_hi; ++i) {
+      const std::uint64_t t = (t_lo + rng() % (t_hi - t_lo)) | 1;
+      if (t * p5 >= 10000000000000ull) continue;
+      const double v = std::ldexp(static_cast<double>(t), -n);
+      ASSERT_TRUE(same_as_printf(v));
+      ASSERT_TRUE(same_as_printf(-v));
+    }
+  }
+  for (std::uint64_t p10 : {1ull, 10ull, 100ull, 1000ull})
+    for (int i = 0; i < 400; ++i) {
+      const std::uint64_t k = (1000000000000ull + rng() % 9000000000000ull) / 10 * 10 + 5;
+      ASSERT_TRUE(same_as_printf(static_cast<double>(k * p10)));
+    }
 }
 
 TEST(CsvNumber12, RandomBitPatternsMatchPrintf) {
