@@ -54,15 +54,15 @@ AtomicFile::AtomicFile(std::filesystem::path target) : target_(std::move(target)
   temp_ = target_;
   temp_.replace_filename(fmt::format(".{}.tmp-{}", target_.filename().string(), ::getpid()));
   slot_ = claim_slot(temp_.string());
-  f_ = std::fopen(temp_.c_str(), "wb");
-  if (!f_) {
+  fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd_ < 0) {
     release_slot(slot_);
     throw IoError(fmt::format("cannot create {}: {}", temp_.string(), errno_text()));
   }
 }
 
 AtomicFile::~AtomicFile() {
-  if (f_) std::fclose(f_);
+  if (fd_ >= 0) ::close(fd_);
   if (!committed_) {
     std::error_code ec;
     std::filesystem::remove(temp_, ec);
@@ -71,20 +71,30 @@ AtomicFile::~AtomicFile() {
 }
 
 void AtomicFile::write(std::string_view bytes) {
-  if (!f_) throw IoError(fmt::format("cannot write {}: already committed", target_.string()));
-  if (bytes.empty()) return;
-  if (std::fwrite(bytes.data(), 1, bytes.size(), f_) != bytes.size())
-    throw IoError(fmt::format("cannot write {}: {}", temp_.string(), errno_text()));
+  if (fd_ < 0)
+    throw IoError(fmt::format("cannot write {}: already {}", target_.string(),
+                              committed_ ? "committed" : "flushed"));
+  while (!bytes.empty()) {
+    const ssize_t n = ::write(fd_, bytes.data(), bytes.size());
+    if (n < 0 && errno == EINTR) continue;
+    // write() returns 0 only for an empty request; a short count is retried for the rest (the
+    // next call reports the error, e.g. ENOSPC or EFBIG).
+    if (n <= 0) throw IoError(fmt::format("cannot write {}: {}", temp_.string(), errno_text()));
+    bytes.remove_prefix(static_cast<std::size_t>(n));
+  }
 }
 
 void AtomicFile::flush() {
+  if (committed_)
+    throw IoError(fmt::format("cannot commit {}: already committed", target_.string()));
   if (flushed_) return;
-  if (!f_) throw IoError(fmt::format("cannot commit {}: already committed", target_.string()));
-  if (std::fflush(f_) != 0 || ::fsync(::fileno(f_)) != 0)
+  if (::fsync(fd_) != 0)
     throw IoError(fmt::format("cannot write {}: {}", temp_.string(), errno_text()));
-  const int rc = std::fclose(f_);
-  f_ = nullptr;
-  if (rc != 0) throw IoError(fmt::format("cannot write {}: {}", temp_.string(), errno_text()));
+  const int rc = ::close(fd_);
+  fd_ = -1;
+  // close() may report a deferred write error (network file systems); EINTR leaves it closed.
+  if (rc != 0 && errno != EINTR)
+    throw IoError(fmt::format("cannot write {}: {}", temp_.string(), errno_text()));
   flushed_ = true;
 }
 
@@ -98,7 +108,8 @@ void AtomicFile::commit() {
 }
 
 void commit_all(std::initializer_list<AtomicFile*> files) {
-  // Everything that can fail for lack of space fails here, before any target is replaced.
+  // What the file system defers to write-back (I/O errors, space on some file systems) and
+  // close reports (network file systems) fails here, before any target is replaced.
   for (AtomicFile* f : files) f->flush();
   for (AtomicFile* f : files) f->commit();
 }

@@ -170,9 +170,10 @@ TEST_F(AtomicFileTest, CommitTwiceOrWriteAfterCommitIsAnIoError) {
   EXPECT_EQ(read(dir_ / "x"), "1");
 }
 
-// A set of outputs is flushed whole before any target is replaced: when the last file cannot be
-// written (here: the file-size limit, as a full disk would), every old target survives.
-TEST_F(AtomicFileTest, CommitAllReplacesNothingWhenOneFileCannotBeFlushed) {
+// A write that fails (here: at the file-size limit, as on a full disk) throws at once, naming the
+// temporary file, and the old targets of the whole set survive: nothing is committed, and the
+// destructors remove the temporaries.
+TEST_F(AtomicFileTest, AFailedWriteReplacesNothing) {
   write_plain(dir_ / "a", "old a");
   write_plain(dir_ / "b", "old b");
   rlimit old{};
@@ -186,14 +187,33 @@ TEST_F(AtomicFileTest, CommitAllReplacesNothingWhenOneFileCannotBeFlushed) {
     rlimit small = old;
     small.rlim_cur = limit;
     ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
-    b.write(std::string(100, 'y'));  // buffered: fails only when flushed
-    EXPECT_THROW(commit_all({&a, &b}), IoError);
+    try {
+      b.write(std::string(100, 'y'));  // 10 bytes fit; the rest fails
+      ADD_FAILURE() << "no IoError";
+    } catch (const IoError& e) {
+      EXPECT_NE(std::string(e.what()).find(".b.tmp-"), std::string::npos) << e.what();
+    }
     ::setrlimit(RLIMIT_FSIZE, &old);
   }
   std::signal(SIGXFSZ, old_handler);
   EXPECT_EQ(read(dir_ / "a"), "old a");
   EXPECT_EQ(read(dir_ / "b"), "old b");
   EXPECT_EQ(names(), (std::vector<std::string>{"a", "b"}));  // no temporary left
+}
+
+// commit_all flushes (fsync, close) every file before it renames any: a file that cannot be
+// flushed (here: one already committed, which flush refuses) leaves every target as it was.
+TEST_F(AtomicFileTest, CommitAllRenamesNothingWhenAFlushFails) {
+  write_plain(dir_ / "a", "old a");
+  {
+    AtomicFile a(dir_ / "a"), b(dir_ / "b");
+    a.write("new a");
+    b.write("b");
+    b.commit();
+    EXPECT_THROW(commit_all({&a, &b}), IoError);
+  }
+  EXPECT_EQ(read(dir_ / "a"), "old a");
+  EXPECT_EQ(names(), (std::vector<std::string>{"a", "b"}));
 }
 
 TEST_F(AtomicFileTest, CommitAllReplacesEveryTarget) {
