@@ -80,6 +80,12 @@ if command -v perf >/dev/null && perf stat -x, -e task-clock true >/dev/null 2>&
   row "CLI CPU (perf stat task-clock), with CSV"  "$mw ms"
   row "CLI CPU, --no-timeseries"                  "$mo ms"
   row "  the CSV adds (ratio of the medians)"     "$(awk -v a="$mw" -v b="$mo" 'BEGIN {printf "%+.1f %%", 100 * (a / b - 1)}')"
+  # Each run with the CSV against the run without it just after: the pairs cancel the VM's slow
+  # drift, and their quartiles show the spread that is left.
+  paired=$(for ((i = 0; i < runs; i++)); do echo "${with[i]} ${without[i]}"; done |
+    awk '{print 100 * ($1 / $2 - 1)}' | sort -g |
+    awk '{v[NR] = $1} END {printf "%+.1f %% (quartiles %+.1f, %+.1f)", v[int((NR + 1) / 2)], v[int((NR + 3) / 4)], v[int((3 * NR + 1) / 4)]}')
+  row "  the CSV adds (median of the pairs)"      "$paired"
 fi
 if [[ -x bench/bench_sweep.sh ]]; then
   echo
