@@ -272,7 +272,8 @@ TEST(CsvNumber12, NeighboursOfPowersOfTenAndOfNearTies) {
       }
     }
   // Exact ties, half to even: K · 10^-n = t / 2^n for K = t · 5^n of 13 digits (t odd, so K ends
-  // in 5), n = 1 … 18, and K · 10^n for n = 0 … 3 (integers below 2^53).
+  // in 5), n = 1 … 18, and the integers K · 10^n for n = 0 … 3 (exact ties below 2^53, their
+  // nearest doubles above).
   for (int n = 1; n <= 18; ++n) {
     std::uint64_t p5 = 1;
     for (int j = 0; j < n; ++j) p5 *= 5;
