@@ -575,20 +575,27 @@ class Runner {
   // dt0: the first step to try; 0 for restart_dt_ (after a switch of the dynamics). Returns the
   // point at x (the guards' start values come from it).
   Point restart(const State& x, double t, double dt0 = 0.0) {
-    pr_.last_x = x;
-    pr_.last_t = t;
     guards_ = active_guards(ctx_);
     const Point pt = solve_point(ctx_, x);
     for (Guard g : guards_) g0_[static_cast<int>(g)] = guard_value(g, ctx_, x, &pt);
-    for (int k = 0; k < 2; ++k) pr_.P[k] = drive_power_of(k, pt);  // the new phase's powers
     system_.has_cached = system_.has_point = false;  // the phase (and so f) may have changed
     if (const double scale = tolerance_scale(params_.sim, ctx_.phase); scale != tol_scale_) {
       tol_scale_ = scale;  // a new stepper: odeint's keep their tolerances from construction
       stepper_ = make_stepper_(params_.sim, scale);
     }
     stepper_.initialize(x, t, dt0 > 0.0 ? dt0 : restart_dt_);
-    scale_works();
+    moved_to(t, x, pt, pr_.W);  // the new phase's powers, and the floors of the new stepper
     return pt;
+  }
+
+  // The run has reached (t, x), with pt = solve_point(ctx_, x) and the drive energy W up to there:
+  // where the next step's work and the works' error floors start from.
+  void moved_to(double t, const State& x, const Point& pt, double W) {
+    pr_.last_x = x;
+    pr_.last_t = t;
+    pr_.W = W;
+    for (int k = 0; k < 2; ++k) pr_.P[k] = drive_power_of(k, pt);
+    scale_works();
   }
 
   void emit(const Sample& s) {
@@ -802,11 +809,8 @@ class Runner {
       for (Guard g : guards_) g0_[static_cast<int>(g)] = g1[static_cast<int>(g)];
       pr_.prev_R_y = pr_.last_R_y;
       pr_.last_R_y = s1.R_y;
-      pr_.last_x = x1;
-      pr_.last_t = t1;
-      pr_.W = s1.W = w.at(t1, x1);  // (s1's W for the failure row check_validity may write)
-      for (int k = 0; k < 2; ++k) pr_.P[k] = drive_power_of(k, pt1);
-      scale_works();
+      s1.W = w.at(t1, x1);  // (also for the failure row check_validity may write)
+      moved_to(t1, x1, pt1, s1.W);
       check_validity(s1);
       return;
     }
@@ -824,11 +828,7 @@ class Runner {
       refine_R_y(t0, te, pr_.last_R_y, se.R_y, xe, pte.tr);
     observe(se);
     check_invariants(xe, pte);
-    pr_.last_x = xe;
-    pr_.last_t = te;
-    pr_.W = se.W;
-    for (int k = 0; k < 2; ++k) pr_.P[k] = drive_power_of(k, pte);
-    scale_works();
+    moved_to(te, xe, pte, se.W);
     if (hits_end) {
       end_run(te, se);
       return;
