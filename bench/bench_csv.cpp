@@ -2,7 +2,9 @@
 // (configs/paper.yaml):
 //   BM_format_rows            append_timeseries_row, shortest round trip (--round-trip): the rows
 //                             as written (ns/row, bytes/s)
-//   BM_format_rows_g12        append_timeseries_row, 12 significant digits (the default)
+//   BM_format_rows_g12        append_timeseries_row, 12 significant digits (the default): 8
+//                             numbers at a time where the CPU has AVX-512
+//   BM_format_rows_g12_scalar the same rows one number at a time (the writer without AVX-512)
 //   BM_format_rows_fmt_compile the former writer (fmt::format_to(FMT_COMPILE(",{}")) per column
 //                             through a table of getters), kept here as the reference
 //   BM_format_numbers_fmt     fmt::format_to_n("{}") per number, no row logic
@@ -126,7 +128,12 @@ void append_g12(fmt::memory_buffer& out, const Sample& s) {
 }
 
 void BM_format_rows(benchmark::State& st) { run_rows<append_round_trip>(st); }
+void append_g12_scalar(fmt::memory_buffer& out, const Sample& s) {
+  detail::append_row_digits12(out, s, detail::RowWriter::scalar);
+}
+
 void BM_format_rows_g12(benchmark::State& st) { run_rows<append_g12>(st); }
+void BM_format_rows_g12_scalar(benchmark::State& st) { run_rows<append_g12_scalar>(st); }
 void BM_format_rows_fmt_compile(benchmark::State& st) { run_rows<append_row_fmt_compile>(st); }
 
 void BM_format_numbers_fmt(benchmark::State& st) {
@@ -242,6 +249,7 @@ void BM_jump_sink(benchmark::State& st) {
 
 BENCHMARK(BM_format_rows)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_format_rows_g12)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_format_rows_g12_scalar)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_format_rows_fmt_compile)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_format_numbers_fmt)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_dragonbox_only)->Unit(benchmark::kMicrosecond);

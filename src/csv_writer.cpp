@@ -8,6 +8,15 @@
 #include <cstring>
 #include <string_view>
 
+#if defined(__x86_64__) && defined(__GNUC__)
+#define JUMPSIM_AVX512_ROWS 1
+// GCC 12's AVX-512 headers trip its own -Wuninitialized (GCC bug 105593: _mm512_undefined_*).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#include <immintrin.h>
+#pragma GCC diagnostic pop
+#endif
+
 namespace jumpsim {
 
 namespace {
@@ -536,6 +545,168 @@ void append_row(fmt::memory_buffer& out, const Sample& s) {
   out.resize(start + static_cast<std::size_t>(p - row));
 }
 
+// ---- The default rows, 8 numbers at a time (AVX-512) ----
+
+#ifdef JUMPSIM_AVX512_ROWS
+// F for the 512-bit integer and double operations, DQ for the 64-bit conversions, BW for the 16-bit
+// multiplies, CD for the leading-zero counts.
+#define JUMPSIM_AVX512 gnu::target("avx512f,avx512dq,avx512bw,avx512cd")
+
+// A constant the compiler cannot see through: GCC would otherwise turn multiplies by small
+// constants into chains of shifts and adds, several instructions for one (its default tuning
+// weighs vpmulld as slow).
+[[JUMPSIM_AVX512, gnu::always_inline]] inline __m512i opaque(__m512i v) noexcept {
+  asm("" : "+v"(v));
+  return v;
+}
+
+// Each 32-bit lane w < 10^4 as its 4 decimal digits, bytes of values 0..9 with the first in the
+// lowest: digit_values8's steps after its first split, in 16 lanes at once.
+[[JUMPSIM_AVX512, gnu::always_inline]] inline __m512i digit_values4x16(__m512i w) noexcept {
+  const __m512i hh = _mm512_srli_epi32(_mm512_mullo_epi32(w, _mm512_set1_epi32(10486)), 20);
+  const __m512i h = _mm512_or_si512(
+      _mm512_slli_epi32(_mm512_sub_epi32(w, _mm512_mullo_epi32(hh, opaque(_mm512_set1_epi32(100)))),
+                        16),
+      hh);
+  const __m512i t = _mm512_srli_epi16(_mm512_mullo_epi16(h, _mm512_set1_epi16(103)), 10);
+  return _mm512_or_si512(
+      _mm512_slli_epi16(_mm512_sub_epi16(h, _mm512_mullo_epi16(t, opaque(_mm512_set1_epi16(10)))),
+                        8),
+      t);
+}
+
+// t[i] for each lane's i (its low 5 bits) from the 32 doubles at t: two two-register permutes.
+[[JUMPSIM_AVX512, gnu::always_inline]] inline __m512d power_of_ten32(const double* t,
+                                                                     __m512i i) noexcept {
+  const __m512d low = _mm512_permutex2var_pd(_mm512_loadu_pd(t), i, _mm512_loadu_pd(t + 8));
+  const __m512d high = _mm512_permutex2var_pd(_mm512_loadu_pd(t + 16), i, _mm512_loadu_pd(t + 24));
+  return _mm512_mask_blend_pd(_mm512_test_epi64_mask(i, _mm512_set1_epi64(16)), low, high);
+}
+
+// digits12_normal and put_digits12's digits for the 8 doubles at v, lane by lane the same integer
+// operations and the same double roundings (explicit round-to-nearest, never fused), so the same
+// bits. Per lane: lo and hi, the tail after the leading digit (Digits16, ASCII); meta, the leading
+// digit (ASCII) | n << 8 | sign << 16 | (uint32) x << 32. Returns the lanes this does not decide
+// (0, NaN, ±inf, |v| outside 1e-20 … 10^12, near-ties), which the scalar writer takes.
+[[JUMPSIM_AVX512]] inline __mmask8 digits12x8(const double* v, std::uint64_t* lo, std::uint64_t* hi,
+                                              std::uint64_t* meta) noexcept {
+  constexpr int kRound = _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC;
+  const __m512i bits = _mm512_loadu_si512(v);
+  const __m512i a_bits =
+      _mm512_and_si512(bits, _mm512_set1_epi64(static_cast<long long>(~kSignBit)));
+  // scaled12: x0 = floor_log10_pow2(biased − 1023), then x0 + 1 where a >= 10^(x0 + 1). This
+  // takes x0 in −20 … 10 (the decimal exponents x in −20 … 11, values from 1e-20 to just under
+  // 10^12: in a jump all but none), so that both powers come from registers: 10^(x0 + 1), x0 + 1
+  // in −19 … 11, and 10^(11 − x), 11 − x in 0 … 31, each one of 32 consecutive entries of
+  // kPow10Double. (Table gathers cost more than the rest of this function together.)
+  __m512i x = _mm512_srai_epi64(
+      _mm512_mul_epi32(_mm512_sub_epi64(_mm512_srli_epi64(a_bits, 52), _mm512_set1_epi64(1023)),
+                       _mm512_set1_epi64(315653)),
+      20);
+  const __m512i j = _mm512_add_epi64(x, _mm512_set1_epi64(20));
+  const __mmask8 in_range = _mm512_cmple_epu64_mask(j, _mm512_set1_epi64(30));
+  const double* const p10 = kPow10Double - kPow10DoubleMin;
+  const __m512i up_bits = _mm512_castpd_si512(power_of_ten32(p10 - 19, j));
+  x = _mm512_mask_add_epi64(x, _mm512_cmpge_epu64_mask(a_bits, up_bits), x, _mm512_set1_epi64(1));
+  const __m512d scale = power_of_ten32(p10, _mm512_sub_epi64(_mm512_set1_epi64(11), x));
+  const __m512d r = _mm512_mul_round_pd(_mm512_castsi512_pd(a_bits), scale, kRound);
+  const __m512d fixed = _mm512_set1_pd(0x1p42);
+  const __m512i f = _mm512_sub_epi64(_mm512_castpd_si512(_mm512_add_round_pd(r, fixed, kRound)),
+                                     _mm512_castpd_si512(fixed));
+  // digits12_normal: near-ties to the scalar writer, then the rounding and the carry.
+  const __mmask8 near_tie =
+      _mm512_cmpeq_epi64_mask(_mm512_and_si512(f, _mm512_set1_epi64(1023)), _mm512_set1_epi64(512));
+  __m512i m = _mm512_srli_epi64(_mm512_add_epi64(f, _mm512_set1_epi64(512)), 10);
+  const __mmask8 carry = _mm512_cmpeq_epi64_mask(m, _mm512_set1_epi64(1000000000000));
+  m = _mm512_mask_mov_epi64(m, carry, _mm512_set1_epi64(100000000000));
+  x = _mm512_mask_add_epi64(x, carry, x, _mm512_set1_epi64(1));
+  // m = A · 10^4 + B: A, digits 1 … 8, is m · 1e-4 in doubles, truncated. m < 2^40 converts
+  // exactly, and the double 1e-4 lies above 10^-4 by a relative 4.8e-17: the product is A itself
+  // where B = 0 (A, an integer, is the double nearest to A · (1 + 4.8e-17)), and otherwise lies
+  // between A + 10^-4 and A + 0.9999 + 10^-8, far from A + 1 in ulps. B, digits 9 … 12, is the
+  // integer remainder.
+  const __m512i A = _mm512_cvtt_roundpd_epu64(
+      _mm512_mul_round_pd(_mm512_cvtepu64_pd(m), _mm512_set1_pd(1e-4), kRound), _MM_FROUND_NO_EXC);
+  const __m512i B = _mm512_sub_epi64(m, _mm512_mul_epu32(A, _mm512_set1_epi64(10000)));
+  // digit_values8(A): A / 10^4 by a multiply-shift (exact below 10^8), the halves in the two
+  // 32-bit lanes, then their digits.
+  const __m512i a_hi4 = _mm512_srli_epi64(_mm512_mul_epu32(A, _mm512_set1_epi64(109951163)), 40);
+  const __m512i a_lo4 = _mm512_sub_epi64(A, _mm512_mul_epu32(a_hi4, _mm512_set1_epi64(10000)));
+  const __m512i dA = digit_values4x16(_mm512_or_si512(a_hi4, _mm512_slli_epi64(a_lo4, 32)));
+  const __m512i dB = digit_values4x16(B);  // the upper 32-bit lane (0) gives zero bytes
+  const __m512i tail_lo = _mm512_or_si512(_mm512_srli_epi64(dA, 8), _mm512_slli_epi64(dB, 56));
+  const __m512i tail_hi = _mm512_srli_epi64(dB, 8);
+  // n = 1 + the position of the last nonzero digit, as in put_digits12.
+  const __m512i k63 = _mm512_set1_epi64(63);
+  const __m512i n_hi =
+      _mm512_add_epi64(_mm512_set1_epi64(10),
+                       _mm512_srli_epi64(_mm512_sub_epi64(k63, _mm512_lzcnt_epi64(tail_hi)), 3));
+  const __m512i n_lo =
+      _mm512_add_epi64(_mm512_set1_epi64(2),
+                       _mm512_srli_epi64(_mm512_sub_epi64(k63, _mm512_lzcnt_epi64(tail_lo)), 3));
+  __m512i n =
+      _mm512_mask_mov_epi64(_mm512_set1_epi64(1), _mm512_test_epi64_mask(tail_lo, tail_lo), n_lo);
+  n = _mm512_mask_mov_epi64(n, _mm512_test_epi64_mask(tail_hi, tail_hi), n_hi);
+  const __m512i zeros = _mm512_set1_epi64(static_cast<long long>(kAsciiZeros));
+  _mm512_storeu_si512(lo, _mm512_add_epi64(tail_lo, zeros));
+  _mm512_storeu_si512(hi, _mm512_add_epi64(tail_hi, zeros));
+  const __m512i d0 =
+      _mm512_add_epi64(_mm512_and_si512(dA, _mm512_set1_epi64(0xff)), _mm512_set1_epi64('0'));
+  const __m512i sign = _mm512_srli_epi64(bits, 63);
+  _mm512_storeu_si512(meta, _mm512_or_si512(_mm512_or_si512(d0, _mm512_slli_epi64(n, 8)),
+                                            _mm512_or_si512(_mm512_slli_epi64(sign, 16),
+                                                            _mm512_slli_epi64(x, 32))));
+  return static_cast<__mmask8>(~in_range | near_tie);
+}
+
+// The numbers of a row (t_s, then the columns of kColumnNames) decided 8 at a time.
+struct RowDigits {
+  static constexpr int kNumbers = 1 + static_cast<int>(kNumericColumns);
+  static constexpr int kLanes = (kNumbers + 7) / 8 * 8;
+  alignas(64) double v[kLanes];
+  alignas(64) std::uint64_t lo[kLanes], hi[kLanes], meta[kLanes];
+  std::uint64_t scalar = 0;  // bit i: number i is written by the scalar writer
+};
+
+[[JUMPSIM_AVX512, gnu::always_inline]] inline char* put_decided(char* p, const RowDigits& d,
+                                                                int i) noexcept {
+  if ((d.scalar >> i) & 1) return put<NumberFormat::digits12>(p, d.v[i]);
+  const std::uint64_t meta = d.meta[i];
+  *p = '-';
+  p += (meta >> 16) & 1;
+  return layout<12>(p, static_cast<char>(meta & 0xff), Digits16{d.lo[i], d.hi[i]},
+                    static_cast<int>((meta >> 8) & 0xff), static_cast<std::int32_t>(meta >> 32));
+}
+
+[[JUMPSIM_AVX512]] void append_row_digits12_avx512(fmt::memory_buffer& out, const Sample& s) {
+  RowDigits d;
+  const double values[] = {
+      s.t,        s.q[0],        s.q[1],        s.q[2],    s.q[3],    s.q[4],
+      s.qd[0],    s.qd[1],       s.qd[2],       s.qd[3],   s.qd[4],   s.phi_b,
+      s.phi_c,    s.dphi_b,      s.dphi_c,      s.G.x,     s.G.y,     s.G.dx,
+      s.G.dy,     s.com_rise,    s.foot_rise,   s.Gamma_b, s.Gamma_c, s.Gamma_bs,
+      s.Gamma_cs, s.Gamma_b_act, s.Gamma_c_act, s.R_x,     s.R_y,     s.T,
+      s.V,        s.V_s,         s.W,           s.P_b,     s.P_c,     s.H_G};
+  static_assert(sizeof(values) / sizeof(values[0]) == RowDigits::kNumbers);
+  for (int i = 0; i < RowDigits::kLanes; ++i) d.v[i] = i < RowDigits::kNumbers ? values[i] : 0.0;
+  for (int k = 0; k < RowDigits::kLanes; k += 8)
+    d.scalar |= std::uint64_t{digits12x8(d.v + k, d.lo + k, d.hi + k, d.meta + k)} << k;
+  // As append_row: room for the longest row, trimmed to what was written.
+  const std::size_t start = out.size();
+  out.resize(start + kMaxTimeseriesRowChars);
+  char* const row = out.data() + start;
+  char* p = put_decided(row, d, 0);
+  *p++ = ',';
+  p = put_text(p, phase_name(s.phase));
+  for (int i = 1; i < RowDigits::kNumbers; ++i) {
+    *p++ = ',';
+    p = put_decided(p, d, i);
+  }
+  *p++ = '\n';
+  out.resize(start + static_cast<std::size_t>(p - row));
+}
+#endif
+
 }  // namespace
 
 char* write_number(char* p, double v) noexcept { return put<NumberFormat::round_trip>(p, v); }
@@ -557,11 +728,34 @@ std::string timeseries_header() {
   return h;
 }
 
+namespace detail {
+
+bool avx512_rows() noexcept {
+#ifdef JUMPSIM_AVX512_ROWS
+  static const bool supported = [] {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+           __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512cd");
+  }();
+  return supported;
+#else
+  return false;
+#endif
+}
+
+void append_row_digits12(fmt::memory_buffer& out, const Sample& s, RowWriter writer) {
+#ifdef JUMPSIM_AVX512_ROWS
+  if (writer == RowWriter::avx512) return append_row_digits12_avx512(out, s);
+#endif
+  append_row<NumberFormat::digits12>(out, s);
+}
+
+}  // namespace detail
+
 void append_timeseries_row(fmt::memory_buffer& out, const Sample& s, NumberFormat format) {
-  if (format == NumberFormat::digits12)
-    append_row<NumberFormat::digits12>(out, s);
-  else
-    append_row<NumberFormat::round_trip>(out, s);
+  if (format == NumberFormat::round_trip) return append_row<NumberFormat::round_trip>(out, s);
+  detail::append_row_digits12(
+      out, s, detail::avx512_rows() ? detail::RowWriter::avx512 : detail::RowWriter::scalar);
 }
 
 std::string events_header() {

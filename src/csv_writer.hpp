@@ -49,4 +49,14 @@ char* write_number_g12(char* p, double v) noexcept;
 
 inline constexpr std::size_t kMaxTimeseriesRowChars = 1024;
 
+namespace detail {
+// The two writers of a default (digits12) row: one number at a time, or 8 at a time with AVX-512
+// (F, DQ, BW, CD), which append_timeseries_row takes where avx512_rows() says the CPU has it. Both
+// write the same bytes; the tests compare them.
+enum class RowWriter { scalar, avx512 };
+bool avx512_rows() noexcept;
+// RowWriter::avx512 only where avx512_rows().
+void append_row_digits12(fmt::memory_buffer& out, const Sample& s, RowWriter writer);
+}  // namespace detail
+
 }  // namespace jumpsim

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cfloat>
 #include <cmath>
@@ -309,6 +310,22 @@ TEST(CsvNumber12, SimulationRangeMatchesPrintf) {
   for (int k = 0; k <= 100000; ++k) ASSERT_TRUE(same_as_printf(k / 1000.0));
 }
 
+// A sample whose t and 35 numeric fields, in the order of the columns, are v[0 … 35].
+Sample sample_of(const double* v, Phase phase) {
+  Sample s;
+  s.t = v[0];
+  s.phase = phase;
+  for (int i = 0; i < 5; ++i) s.q[i] = v[1 + i], s.qd[i] = v[6 + i];
+  int k = 11;
+  for (double* f : {&s.phi_b,       &s.phi_c,   &s.dphi_b,   &s.dphi_c,   &s.G.x,
+                    &s.G.y,         &s.G.dx,    &s.G.dy,     &s.com_rise, &s.foot_rise,
+                    &s.Gamma_b,     &s.Gamma_c, &s.Gamma_bs, &s.Gamma_cs, &s.Gamma_b_act,
+                    &s.Gamma_c_act, &s.R_x,     &s.R_y,      &s.T,        &s.V,
+                    &s.V_s,         &s.W,       &s.P_b,      &s.P_c,      &s.H_G})
+    *f = v[k++];
+  return s;
+}
+
 // A sample whose every field is a different, awkward number.
 Sample awkward_sample(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(-1, 1);
@@ -325,17 +342,11 @@ Sample awkward_sample(std::mt19937_64& rng) {
         return u(rng) * std::pow(10.0, e(rng));
     }
   };
-  Sample s;
-  s.t = static_cast<double>(rng() % 1800) / 1000.0;
-  s.phase = static_cast<Phase>(rng() % 5);
-  for (int i = 0; i < 5; ++i) s.q[i] = next(), s.qd[i] = next();
-  for (double* f : {&s.phi_b,       &s.phi_c,   &s.dphi_b,   &s.dphi_c,   &s.G.x,
-                    &s.G.y,         &s.G.dx,    &s.G.dy,     &s.com_rise, &s.foot_rise,
-                    &s.Gamma_b,     &s.Gamma_c, &s.Gamma_bs, &s.Gamma_cs, &s.Gamma_b_act,
-                    &s.Gamma_c_act, &s.R_x,     &s.R_y,      &s.T,        &s.V,
-                    &s.V_s,         &s.W,       &s.P_b,      &s.P_c,      &s.H_G})
-    *f = next();
-  return s;
+  double v[36];
+  v[0] = static_cast<double>(rng() % 1800) / 1000.0;
+  const auto phase = static_cast<Phase>(rng() % 5);
+  for (int i = 1; i < 36; ++i) v[i] = next();
+  return sample_of(v, phase);
 }
 
 std::vector<std::string> split(const std::string& line) {
@@ -402,6 +413,76 @@ TEST(CsvTimeseries, DefaultRowsHaveTwelveDigitsAndRoundTripRowsOnRequest) {
       const double v = std::strtod(y.c_str(), nullptr);
       EXPECT_EQ(x, reference_g12(v)) << i;
       EXPECT_EQ(y, reference(v)) << i;
+    }
+  }
+}
+
+// Values for the 8-at-a-time writer: each of its cases and the edges between them, both signs.
+std::vector<double> awkward_values() {
+  std::vector<double> v;
+  std::mt19937_64 rng(16);
+  auto both = [&v](double x) {
+    v.push_back(x);
+    v.push_back(-x);
+  };
+  for (int i = 0; i < 200000; ++i) v.push_back(std::bit_cast<double>(rng()));
+  std::uniform_real_distribution<double> lg(-22, 13);
+  for (int i = 0; i < 200000; ++i) both(std::pow(10.0, lg(rng)));
+  // The powers of ten and their neighbours from well below the vector path's range (1e-20) to
+  // above it (10^12), where the decimal exponent and the carry change.
+  for (int e = -30; e <= 20; ++e) {
+    double x = std::strtod(fmt::format("1e{}", e).c_str(), nullptr);
+    for (int i = 0; i < 8; ++i) x = std::nextafter(x, 0.0);
+    for (int i = 0; i <= 16; ++i, x = std::nextafter(x, HUGE_VAL)) both(x);
+    both(std::strtod(fmt::format("9.999999999995e{}", e).c_str(), nullptr));
+    both(std::strtod(fmt::format("9.9999999999949996e{}", e).c_str(), nullptr));
+  }
+  // 12 digits ending in 0000, 0001, 9999 (the split m = A · 10^4 + B), and near-ties k5 · 10^e.
+  for (int i = 0; i < 20000; ++i) {
+    const std::uint64_t k = 100000000 + rng() % 900000000;
+    const int e = static_cast<int>(rng() % 40) - 32;
+    for (std::uint64_t tail : {0ull, 1ull, 9999ull})
+      both(std::strtod(fmt::format("{}e{}", k * 10000 + tail, e).c_str(), nullptr));
+    const std::uint64_t t = (1000000000000ull + rng() % 9000000000000ull) / 10 * 10 + 5;
+    const double tie = std::strtod(fmt::format("{}e{}", t, e).c_str(), nullptr);
+    for (double x : {tie, std::nextafter(tie, 0.0), std::nextafter(tie, HUGE_VAL)}) both(x);
+  }
+  for (std::int64_t i = -3000; i <= 3000; ++i) v.push_back(static_cast<double>(i) / 1000);
+  for (double x : {0.0, -0.0, std::numeric_limits<double>::quiet_NaN(),
+                   std::numeric_limits<double>::infinity(), DBL_MAX, DBL_MIN, 5e-324, 1e11, 1e12,
+                   999999999999.5, 99999999999.95, 1234567890125.0})
+    both(x);
+  std::shuffle(v.begin(), v.end(), rng);
+  return v;
+}
+
+TEST(CsvTimeseries, TheAvx512RowWriterWritesTheScalarWritersBytes) {
+  if (!detail::avx512_rows()) {
+    GTEST_SKIP() << "this CPU has no AVX-512 (F, DQ, BW, CD)";
+  }
+  const std::vector<double> v = awkward_values();
+  fmt::memory_buffer scalar, vector;
+  for (std::size_t i = 0; i + 36 <= v.size(); i += 36) {
+    const Sample s = sample_of(&v[i], static_cast<Phase>(i % 5));
+    scalar.clear();
+    vector.clear();
+    detail::append_row_digits12(scalar, s, detail::RowWriter::scalar);
+    detail::append_row_digits12(vector, s, detail::RowWriter::avx512);
+    ASSERT_EQ(fmt::to_string(vector), fmt::to_string(scalar)) << "values from index " << i;
+  }
+  // And every value where the row writer takes it: its text is printf's.
+  const std::vector<double> some(v.begin(), v.begin() + 36 * 2000);
+  for (std::size_t i = 0; i < some.size(); i += 36) {
+    vector.clear();
+    detail::append_row_digits12(vector, sample_of(&some[i], Phase::thrust),
+                                detail::RowWriter::avx512);
+    std::string row = fmt::to_string(vector);
+    row.pop_back();
+    const std::vector<std::string> cells = split(row);
+    ASSERT_EQ(cells.size(), 37u);
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      if (c == 1) continue;  // the phase
+      ASSERT_EQ(cells[c], reference_g12(some[i + (c == 0 ? 0 : c - 1)])) << c;
     }
   }
 }
