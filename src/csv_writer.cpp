@@ -585,10 +585,10 @@ void append_row(fmt::memory_buffer& out, const Sample& s) {
 
 // digits12_normal and put_digits12's digits for the 8 doubles at v, lane by lane the same integer
 // operations and the same double roundings (explicit round-to-nearest, never fused), so the same
-// bits. Per lane: lo and hi, the tail after the leading digit (Digits16, ASCII); meta, the leading
-// digit (ASCII) | n << 8 | sign << 16 | (uint32) x << 32. Returns the lanes this does not decide
-// (0, NaN, ±inf, |v| outside 1e-20 … 10^12, near-ties), which the scalar writer takes.
-[[JUMPSIM_AVX512]] inline __mmask8 digits12x8(const double* v, std::uint64_t* lo, std::uint64_t* hi,
+// bits. Per lane: digits[2i], digits[2i + 1], the 12 digits in ASCII and "000." (the text that
+// layout_fixed shuffles); meta, n | sign << 8 | (uint32) x << 32. Returns the lanes this does not
+// decide (0, NaN, ±inf, |v| outside 1e-20 … 10^12, near-ties), which the scalar writer takes.
+[[JUMPSIM_AVX512]] inline __mmask8 digits12x8(const double* v, std::uint64_t* digits,
                                               std::uint64_t* meta) noexcept {
   constexpr int kRound = _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC;
   const __m512i bits = _mm512_loadu_si512(v);
@@ -634,28 +634,27 @@ void append_row(fmt::memory_buffer& out, const Sample& s) {
   const __m512i a_lo4 = _mm512_sub_epi64(A, _mm512_mul_epu32(a_hi4, _mm512_set1_epi64(10000)));
   const __m512i dA = digit_values4x16(_mm512_or_si512(a_hi4, _mm512_slli_epi64(a_lo4, 32)));
   const __m512i dB = digit_values4x16(B);  // the upper 32-bit lane (0) gives zero bytes
-  const __m512i tail_lo = _mm512_or_si512(_mm512_srli_epi64(dA, 8), _mm512_slli_epi64(dB, 56));
-  const __m512i tail_hi = _mm512_srli_epi64(dB, 8);
-  // n = 1 + the position of the last nonzero digit, as in put_digits12.
+  // n = 1 + the position of the last nonzero digit, as in put_digits12 (the leading digit is
+  // never 0).
   const __m512i k63 = _mm512_set1_epi64(63);
-  const __m512i n_hi =
-      _mm512_add_epi64(_mm512_set1_epi64(10),
-                       _mm512_srli_epi64(_mm512_sub_epi64(k63, _mm512_lzcnt_epi64(tail_hi)), 3));
-  const __m512i n_lo =
-      _mm512_add_epi64(_mm512_set1_epi64(2),
-                       _mm512_srli_epi64(_mm512_sub_epi64(k63, _mm512_lzcnt_epi64(tail_lo)), 3));
-  __m512i n =
-      _mm512_mask_mov_epi64(_mm512_set1_epi64(1), _mm512_test_epi64_mask(tail_lo, tail_lo), n_lo);
-  n = _mm512_mask_mov_epi64(n, _mm512_test_epi64_mask(tail_hi, tail_hi), n_hi);
-  const __m512i zeros = _mm512_set1_epi64(static_cast<long long>(kAsciiZeros));
-  _mm512_storeu_si512(lo, _mm512_add_epi64(tail_lo, zeros));
-  _mm512_storeu_si512(hi, _mm512_add_epi64(tail_hi, zeros));
-  const __m512i d0 =
-      _mm512_add_epi64(_mm512_and_si512(dA, _mm512_set1_epi64(0xff)), _mm512_set1_epi64('0'));
+  const __m512i n = _mm512_mask_add_epi64(
+      _mm512_add_epi64(_mm512_set1_epi64(1),
+                       _mm512_srli_epi64(_mm512_sub_epi64(k63, _mm512_lzcnt_epi64(dA)), 3)),
+      _mm512_test_epi64_mask(dB, dB), _mm512_set1_epi64(9),
+      _mm512_srli_epi64(_mm512_sub_epi64(k63, _mm512_lzcnt_epi64(dB)), 3));
+  // The digit words of lanes i as 16 bytes each, in lane order: (dA0 dB0) (dA1 dB1) …
+  const __m512i text_a =
+      _mm512_add_epi64(dA, _mm512_set1_epi64(static_cast<long long>(kAsciiZeros)));
+  const __m512i text_b =
+      _mm512_add_epi64(dB, _mm512_set1_epi64(static_cast<long long>(0x2e30303030303030ull)));
+  _mm512_storeu_si512(digits, _mm512_permutex2var_epi64(
+                                  text_a, _mm512_setr_epi64(0, 8, 1, 9, 2, 10, 3, 11), text_b));
+  _mm512_storeu_si512(
+      digits + 8,
+      _mm512_permutex2var_epi64(text_a, _mm512_setr_epi64(4, 12, 5, 13, 6, 14, 7, 15), text_b));
   const __m512i sign = _mm512_srli_epi64(bits, 63);
-  _mm512_storeu_si512(meta, _mm512_or_si512(_mm512_or_si512(d0, _mm512_slli_epi64(n, 8)),
-                                            _mm512_or_si512(_mm512_slli_epi64(sign, 16),
-                                                            _mm512_slli_epi64(x, 32))));
+  _mm512_storeu_si512(meta, _mm512_or_si512(_mm512_or_si512(n, _mm512_slli_epi64(sign, 8)),
+                                            _mm512_slli_epi64(x, 32)));
   return static_cast<__mmask8>(~in_range | near_tie);
 }
 
@@ -664,18 +663,93 @@ struct RowDigits {
   static constexpr int kNumbers = 1 + static_cast<int>(kNumericColumns);
   static constexpr int kLanes = (kNumbers + 7) / 8 * 8;
   alignas(64) double v[kLanes];
-  alignas(64) std::uint64_t lo[kLanes], hi[kLanes], meta[kLanes];
+  alignas(64) std::uint64_t digits[2 * kLanes];
+  alignas(64) std::uint64_t meta[kLanes];
   std::uint64_t scalar = 0;  // bit i: number i is written by the scalar writer
 };
+
+// layout<12>'s fixed notation as byte shuffles of a number's text t: t[0 … 11] its 12 digits,
+// t[12 … 14] '0' and t[15] '.'. For each decimal exponent x in −4 … 11 (k = x + 1 digits before
+// the point): "0.", −k zeros and the digits where k <= 0, else k digits, the point and the rest.
+// What lies past the number's length is scratch.
+constexpr auto kFixedShuffle = [] {
+  std::array<std::array<std::uint8_t, 32>, 16> t{};
+  for (int x = -4; x <= 11; ++x) {
+    auto& s = t[static_cast<std::size_t>(x + 4)];
+    std::size_t o = 0;
+    const int k = x + 1;
+    if (k <= 0) {
+      s[o++] = 12;
+      s[o++] = 15;
+      for (int z = 0; z < -k; ++z) s[o++] = 12;
+      for (std::uint8_t d = 0; d < 12; ++d) s[o++] = d;
+    } else {
+      for (std::uint8_t d = 0; d < 12; ++d) {
+        if (d == k) s[o++] = 15;
+        s[o++] = d;
+      }
+      if (k == 12) s[o++] = 15;
+    }
+    while (o < 32) s[o++] = 12;
+    // vpshufb shuffles each 16-byte half within itself: the upper half's indices are those of the
+    // same text broadcast there.
+  }
+  return t;
+}();
+
+// The length of the fixed layout for x in −4 … 11 and n = 1 … 12 significant digits, as layout.
+constexpr auto kFixedLength = [] {
+  std::array<std::array<std::uint8_t, 13>, 16> t{};
+  for (int x = -4; x <= 11; ++x)
+    for (int n = 1; n <= 12; ++n) {
+      const int k = x + 1;
+      t[static_cast<std::size_t>(x + 4)][static_cast<std::size_t>(n)] =
+          static_cast<std::uint8_t>(k >= n  ? k
+                                    : k > 0 ? n + 1
+                                            : 2 - k + n);
+    }
+  return t;
+}();
+
+// "e-20" … "e-05" and "e+12": the exponents of the vector path's numbers outside the fixed layout.
+constexpr auto kExponentText = [] {
+  std::array<std::array<char, 4>, 33> t{};
+  for (int x = -20; x <= 12; ++x) {
+    const int a = x < 0 ? -x : x;
+    t[static_cast<std::size_t>(x + 20)] = {'e', x < 0 ? '-' : '+', static_cast<char>('0' + a / 10),
+                                           static_cast<char>('0' + a % 10)};
+  }
+  return t;
+}();
+
+// The 32 bytes of kFixedShuffle's layout for x of the text (broadcast to both halves) at p.
+[[JUMPSIM_AVX512, gnu::always_inline]] inline void store_fixed(char* p, __m256i text,
+                                                               int x) noexcept {
+  const auto* shuffle =
+      reinterpret_cast<const __m256i*>(kFixedShuffle[static_cast<std::size_t>(x + 4)].data());
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(p),
+                      _mm256_shuffle_epi8(text, _mm256_loadu_si256(shuffle)));
+}
 
 [[JUMPSIM_AVX512, gnu::always_inline]] inline char* put_decided(char* p, const RowDigits& d,
                                                                 int i) noexcept {
   if ((d.scalar >> i) & 1) return put<NumberFormat::digits12>(p, d.v[i]);
   const std::uint64_t meta = d.meta[i];
+  const auto n = static_cast<std::size_t>(meta & 0xff);
+  const int x = static_cast<std::int32_t>(meta >> 32);
   *p = '-';
-  p += (meta >> 16) & 1;
-  return layout<12>(p, static_cast<char>(meta & 0xff), Digits16{d.lo[i], d.hi[i]},
-                    static_cast<int>((meta >> 8) & 0xff), static_cast<std::int32_t>(meta >> 32));
+  p += (meta >> 8) & 1;
+  const __m256i text = _mm256_broadcastsi128_si256(
+      _mm_load_si128(reinterpret_cast<const __m128i*>(d.digits + 2 * i)));
+  if (x >= -4 && x < 12) [[likely]] {
+    store_fixed(p, text, x);
+    return p + kFixedLength[static_cast<std::size_t>(x + 4)][n];
+  }
+  // d[.ddd]e±XX: the digits as x = 0 lays them out, then the exponent over the rest.
+  store_fixed(p, text, 0);
+  p += n > 1 ? n + 1 : 1;
+  std::memcpy(p, kExponentText[static_cast<std::size_t>(x + 20)].data(), 4);
+  return p + 4;
 }
 
 [[JUMPSIM_AVX512]] void append_row_digits12_avx512(fmt::memory_buffer& out, const Sample& s) {
@@ -690,7 +764,7 @@ struct RowDigits {
   static_assert(sizeof(values) / sizeof(values[0]) == RowDigits::kNumbers);
   for (int i = 0; i < RowDigits::kLanes; ++i) d.v[i] = i < RowDigits::kNumbers ? values[i] : 0.0;
   for (int k = 0; k < RowDigits::kLanes; k += 8)
-    d.scalar |= std::uint64_t{digits12x8(d.v + k, d.lo + k, d.hi + k, d.meta + k)} << k;
+    d.scalar |= std::uint64_t{digits12x8(d.v + k, d.digits + 2 * k, d.meta + k)} << k;
   // As append_row: room for the longest row, trimmed to what was written.
   const std::size_t start = out.size();
   out.resize(start + kMaxTimeseriesRowChars);
