@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds the benchmarks (Release, build-bench/) and prints a table of medians: RHS evaluation,
-# impact map, whole jump at the default tolerance and at rtol 1e-10, the CLI end to end with and
-# without timeseries.csv, and the sweep throughput when bench/bench_sweep.sh exists.
+# impact map, whole jump at the default tolerance and at rtol 1e-10, formatting the time series,
+# the CLI end to end with and without timeseries.csv, and the sweep throughput when
+# bench/bench_sweep.sh exists.
 # usage: scripts/bench.sh [--no-build] [runs (CLI loop, default 30)]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -10,7 +11,7 @@ build=build-bench
 if [[ "${1:-}" == "--no-build" ]]; then shift; else
   cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DJUMPSIM_BUILD_BENCH=ON \
     -DJUMPSIM_BUILD_TESTS=OFF >/dev/null
-  cmake --build "$build" -j2 --target bench_dynamics bench_jump jumpsim >/dev/null
+  cmake --build "$build" -j2 --target bench_dynamics bench_jump bench_csv jumpsim >/dev/null
 fi
 runs=${1:-30}
 tmp=$(mktemp -d)
@@ -26,7 +27,8 @@ row() { printf '| %-44s | %14s |\n' "$1" "$2"; }
 fmt() { awk -F, -v n="$1" '$1 == n { printf "%.1f %s", $2, $3 }' "$tmp/gb.csv"; }
 
 { gb bench_dynamics 'BM_rhs|BM_impact|BM_fast|BM_5x5|BM_evaluate'
-  gb bench_jump 'BM_jump/(dopri5|rosenbrock4_eigen|rodas5p)_(default|default_sink|rtol1e_10)$'; } >"$tmp/gb.csv"
+  gb bench_jump 'BM_jump/(dopri5|rosenbrock4_eigen|rodas5p)_(default|default_sink|rtol1e_10)$'
+  gb bench_csv 'BM_format_rows_g12'; } >"$tmp/gb.csv"
 
 # CLI end to end: hyperfine if installed, else a loop timed with date +%s%N (median of runs).
 cli() {  # label, extra args
@@ -60,6 +62,8 @@ row "  the same, 1 kHz rows evaluated"     "$(fmt BM_jump/rodas5p_default_sink)"
 row "jump, rodas5p, rtol 1e-10"            "$(fmt BM_jump/rodas5p_rtol1e_10)"
 row "jump, rosenbrock4_eigen, rtol 1e-7"   "$(fmt BM_jump/rosenbrock4_eigen_default)"
 row "jump, rosenbrock4_eigen, rtol 1e-10"  "$(fmt BM_jump/rosenbrock4_eigen_rtol1e_10)"
+row "1809 timeseries rows formatted (AVX-512 where the CPU has it)" "$(fmt BM_format_rows_g12)"
+row "  the same, one number at a time"      "$(fmt BM_format_rows_g12_scalar)"
 row "CLI jumpsim run paper.yaml"           "$(cli with_csv)"
 row "CLI jumpsim run paper.yaml --no-timeseries" "$(cli no_csv --no-timeseries)"
 # CPU time (task-clock) of the CLI when perf is installed: with and without the CSV, interleaved
