@@ -586,8 +586,8 @@ void append_row(fmt::memory_buffer& out, const Sample& s) {
 // digits12_normal and put_digits12's digits for the 8 doubles at v, lane by lane the same integer
 // operations and the same double roundings (explicit round-to-nearest, never fused), so the same
 // bits. Per lane: digits[2i], digits[2i + 1], the 12 digits in ASCII and "000." (the text that
-// layout_fixed shuffles); meta, n | sign << 8 | (uint32) x << 32. Returns the lanes this does not
-// decide (0, NaN, ±inf, |v| outside 1e-20 … 10^12, near-ties), which the scalar writer takes.
+// store_fixed shuffles); meta, n | sign << 8 | (uint32) x << 32. Returns the lanes this does not
+// decide (0, NaN, ±inf, |v| outside [2^-66, 2^37), near-ties), which the scalar writer takes.
 [[JUMPSIM_AVX512]] inline __mmask8 digits12x8(const double* v, std::uint64_t* digits,
                                               std::uint64_t* meta) noexcept {
   constexpr int kRound = _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC;
@@ -595,10 +595,11 @@ void append_row(fmt::memory_buffer& out, const Sample& s) {
   const __m512i a_bits =
       _mm512_and_si512(bits, _mm512_set1_epi64(static_cast<long long>(~kSignBit)));
   // scaled12: x0 = floor_log10_pow2(biased − 1023), then x0 + 1 where a >= 10^(x0 + 1). This
-  // takes x0 in −20 … 10 (the decimal exponents x in −20 … 11, values from 1e-20 to just under
-  // 10^12: in a jump all but none), so that both powers come from registers: 10^(x0 + 1), x0 + 1
-  // in −19 … 11, and 10^(11 − x), 11 − x in 0 … 31, each one of 32 consecutive entries of
-  // kPow10Double. (Table gathers cost more than the rest of this function together.)
+  // takes x0 in −20 … 10 (binary exponents −66 … 36: 2^-66 ≈ 1.4e-20 <= a < 2^37 ≈ 1.4e11, every
+  // nonzero value of a jump; decimal exponents x in −20 … 11), so that both powers come from
+  // registers: 10^(x0 + 1), x0 + 1 in −19 … 11, and 10^(11 − x), 11 − x in 0 … 31, each one of
+  // 32 consecutive entries of kPow10Double. (Table gathers cost more than the rest of this
+  // function together.)
   __m512i x = _mm512_srai_epi64(
       _mm512_mul_epi32(_mm512_sub_epi64(_mm512_srli_epi64(a_bits, 52), _mm512_set1_epi64(1023)),
                        _mm512_set1_epi64(315653)),
@@ -671,7 +672,8 @@ struct RowDigits {
 // layout<12>'s fixed notation as byte shuffles of a number's text t: t[0 … 11] its 12 digits,
 // t[12 … 14] '0' and t[15] '.'. For each decimal exponent x in −4 … 11 (k = x + 1 digits before
 // the point): "0.", −k zeros and the digits where k <= 0, else k digits, the point and the rest.
-// What lies past the number's length is scratch.
+// What lies past the number's length is scratch. (vpshufb shuffles each 16-byte half within
+// itself; the text is broadcast to both halves, so the same indices serve the upper half.)
 constexpr auto kFixedShuffle = [] {
   std::array<std::array<std::uint8_t, 32>, 16> t{};
   for (int x = -4; x <= 11; ++x) {
@@ -691,8 +693,6 @@ constexpr auto kFixedShuffle = [] {
       if (k == 12) s[o++] = 15;
     }
     while (o < 32) s[o++] = 12;
-    // vpshufb shuffles each 16-byte half within itself: the upper half's indices are those of the
-    // same text broadcast there.
   }
   return t;
 }();
@@ -711,7 +711,8 @@ constexpr auto kFixedLength = [] {
   return t;
 }();
 
-// "e-20" … "e-05" and "e+12": the exponents of the vector path's numbers outside the fixed layout.
+// "e-20" … "e+12": the vector path's decimal exponents (−20 … 11, then 12 after a carry); the
+// writer takes those outside the fixed layout's −4 … 11.
 constexpr auto kExponentText = [] {
   std::array<std::array<char, 4>, 33> t{};
   for (int x = -20; x <= 12; ++x) {
