@@ -9,8 +9,9 @@ cd "$(dirname "$0")/.."
 root=$PWD
 build=build-bench
 if [[ "${1:-}" == "--no-build" ]]; then shift; else
-  cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DJUMPSIM_BUILD_BENCH=ON \
-    -DJUMPSIM_BUILD_TESTS=OFF >/dev/null
+  # (JUMPSIM_BUILD_TESTS is left as the build directory has it: only the targets below are built,
+  # and a build-bench configured with the tests keeps building them.)
+  cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DJUMPSIM_BUILD_BENCH=ON >/dev/null
   cmake --build "$build" -j2 --target bench_dynamics bench_jump bench_csv jumpsim >/dev/null
 fi
 runs=${1:-30}

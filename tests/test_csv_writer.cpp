@@ -428,8 +428,14 @@ std::vector<double> awkward_values() {
   for (int i = 0; i < 200000; ++i) v.push_back(std::bit_cast<double>(rng()));
   std::uniform_real_distribution<double> lg(-22, 13);
   for (int i = 0; i < 200000; ++i) both(std::pow(10.0, lg(rng)));
-  // The powers of ten and their neighbours from well below the vector path's range (1e-20) to
-  // above it (10^12), where the decimal exponent and the carry change.
+  // The edges of the vector path's range [2^-66, 2^37), binade by binade around them.
+  for (int e : {-68, -67, -66, -65, 35, 36, 37, 38})
+    for (double m : {1.0, 1.2345678901234567, 1.9999999999999998}) {
+      const double x = std::ldexp(m, e);
+      for (double w : {x, std::nextafter(x, 0.0), std::nextafter(x, HUGE_VAL)}) both(w);
+    }
+  // The powers of ten and their neighbours, from below that range to above it: where the decimal
+  // exponent and the carry change.
   for (int e = -30; e <= 20; ++e) {
     double x = std::strtod(fmt::format("1e{}", e).c_str(), nullptr);
     for (int i = 0; i < 8; ++i) x = std::nextafter(x, 0.0);
