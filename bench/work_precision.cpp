@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
   pref.sim.integrator = Integrator::dopri5;
   pref.sim.rtol = 1e-12;
   pref.sim.atol = 1e-14;
-  pref.sim.tol_scale = {1.0, 1.0, 1.0, 1.0};
+  pref.sim.tol_scale = ToleranceScale::uniform();
   const Result ref = simulate(pref);
   if (ref.status != Status::ok) {
     std::fprintf(stderr, "reference run failed: %s\n", ref.message.c_str());
@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
       p.sim.integrator = in.value;
       p.sim.rtol = std::pow(10.0, -e);
       p.sim.atol = p.sim.rtol / 100.0;
-      if (in.uniform) p.sim.tol_scale = {1.0, 1.0, 1.0, 1.0};
+      if (in.uniform) p.sim.tol_scale = ToleranceScale::uniform();
       // Median of repeated runs, at least 3 and at least min_s seconds in all.
       std::vector<double> times;
       Result r;

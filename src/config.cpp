@@ -37,6 +37,20 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kPi = 3.141592653589793;
 
+// The keys simulation.tol_scale.<phase>: the config table and the check across keys read them.
+struct ScaleKey {
+  const char* phase;
+  double ToleranceScale::*field;
+  const char* meaning;
+};
+constexpr ScaleKey kScaleKeys[] = {
+    {"crouch", &ToleranceScale::crouch, "in the crouch"},
+    {"thrust", &ToleranceScale::thrust,
+     "in the thrust (it sets the take-off state the summary depends on most)"},
+    {"flight", &ToleranceScale::flight, "in the flight (ascent and descent)"},
+    {"straighten", &ToleranceScale::straighten, "from touchdown to t_end"},
+};
+
 struct Entry {
   KeySpec spec;
   double lo = -kInf, hi = kInf;  // valid range of a number
@@ -193,16 +207,12 @@ std::vector<Entry> build_table() {
       true, true, &SimOptions::rtol);
   sim("atol", "", "absolute error tolerance of the stepper (state units; times tol_scale)", 0, 1,
       true, true, &SimOptions::atol);
-  auto scale = [&](std::string phase, std::string meaning, double ToleranceScale::*field) {
-    t.push_back(number("simulation.tol_scale." + phase, "",
-                       "factor of rtol and atol " + std::move(meaning), 0, 1e6, true, false,
+  for (const ScaleKey& k : kScaleKeys) {
+    const auto field = k.field;
+    t.push_back(number(std::string("simulation.tol_scale.") + k.phase, "",
+                       std::string("factor of rtol and atol ") + k.meaning, 0, 1e6, true, false,
                        [field](Params& x) -> double& { return x.sim.tol_scale.*field; }));
-  };
-  scale("crouch", "in the crouch", &ToleranceScale::crouch);
-  scale("thrust", "in the thrust (it sets the take-off state the summary depends on most)",
-        &ToleranceScale::thrust);
-  scale("flight", "in the flight (ascent and descent)", &ToleranceScale::flight);
-  scale("straighten", "from touchdown to t_end", &ToleranceScale::straighten);
+  }
   sim("sample_rate", "Hz", "rows of timeseries.csv per second (events always get a row)", 0, 1e7,
       true, false, &SimOptions::sample_rate);
   sim("max_step", "s", "largest integration step", 0, kInf, true, true, &SimOptions::max_step);
@@ -641,13 +651,10 @@ void validate_marked(const Params& p, const std::string& source, const Marks& ma
   link("thigh", p.biped.thigh);
   link("trunk", p.biped.trunk);
   // Each phase's tolerances (rtol, atol times its scale) must stay in rtol's and atol's range.
-  const std::pair<const char*, double> scales[] = {{"crouch", p.sim.tol_scale.crouch},
-                                                   {"thrust", p.sim.tol_scale.thrust},
-                                                   {"flight", p.sim.tol_scale.flight},
-                                                   {"straighten", p.sim.tol_scale.straighten}};
-  for (const auto& [phase, k] : scales)
-    if (!(k * p.sim.rtol < 1.0 && k * p.sim.atol < 1.0))
-      fail(fmt::format("simulation.tol_scale.{}", phase), k,
+  for (const ScaleKey& key : kScaleKeys)
+    if (const double k = p.sim.tol_scale.*key.field;
+        !(k * p.sim.rtol < 1.0 && k * p.sim.atol < 1.0))
+      fail(fmt::format("simulation.tol_scale.{}", key.phase), k,
            fmt::format("too large: the phase's tolerances (simulation.rtol = {}, simulation.atol "
                        "= {}, times the scale) must stay below 1",
                        p.sim.rtol, p.sim.atol));

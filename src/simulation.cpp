@@ -1117,17 +1117,24 @@ class Runner {
 constexpr std::size_t kStateSize = std::tuple_size_v<State>;
 constexpr std::array<int, 10> kMoving = {0, 1, 2, 4, 5, 6, 7, 9, 10, 11};
 
-// Calls f(runner) with the Runner of an implicit stepper Inner on the moving entries (Packed).
+// Calls f(runner) with a Runner whose steppers `make` builds.
+template <class Stepper, class F>
+Result with_runner_of(const Params& params, const SampleSink& sink,
+                      typename Runner<Stepper>::MakeStepper make, F f) {
+  Runner<Stepper> r(params, make, sink);
+  return f(r);
+}
+
+// The same for an implicit stepper Inner on the moving entries (Packed).
 template <class Inner, class F>
 Result with_packed_runner(const Params& params, const SampleSink& sink, F f) {
   using Stepper = Packed<Inner, kStateSize, kMoving>;
-  Runner<Stepper> r(
-      params,
+  return with_runner_of<Stepper>(
+      params, sink,
       [](const SimOptions& o, double k) {
         return Stepper(k * o.atol, k * o.rtol, o.max_step, kStateSize);
       },
-      sink);
-  return f(r);
+      f);
 }
 
 // Calls f(runner) with the Runner of params.sim.integrator.
@@ -1137,23 +1144,20 @@ Result with_runner(const Params& params, const SampleSink& sink, F f) {
   switch (params.sim.integrator) {
     case Integrator::bulirsch_stoer: {
       using Stepper = odeint::bulirsch_stoer_dense_out<State>;
-      Runner<Stepper> r(
-          params,
+      return with_runner_of<Stepper>(
+          params, sink,
           [](const SimOptions& o, double k) {
             return Stepper(k * o.atol, k * o.rtol, 1.0, 1.0, o.max_step);
           },
-          sink);
-      return f(r);
+          f);
     }
-    case Integrator::rosenbrock4: {
-      Runner<Rosenbrock4Stepper> r(
-          params,
+    case Integrator::rosenbrock4:
+      return with_runner_of<Rosenbrock4Stepper>(
+          params, sink,
           [](const SimOptions& o, double k) {
             return Rosenbrock4Stepper(k * o.atol, k * o.rtol, o.max_step);
           },
-          sink);
-      return f(r);
-    }
+          f);
     case Integrator::rosenbrock4_eigen:
       return with_packed_runner<Rosenbrock4Fixed<10, 4>>(params, sink, f);
     case Integrator::rodas5p:
@@ -1162,14 +1166,13 @@ Result with_runner(const Params& params, const SampleSink& sink, F f) {
     default: {
       using Stepper =
           decltype(odeint::make_dense_output(1.0, 1.0, 1.0, odeint::runge_kutta_dopri5<State>()));
-      Runner<Stepper> r(
-          params,
+      return with_runner_of<Stepper>(
+          params, sink,
           [](const SimOptions& o, double k) {
             return odeint::make_dense_output(k * o.atol, k * o.rtol, o.max_step,
                                              odeint::runge_kutta_dopri5<State>());
           },
-          sink);
-      return f(r);
+          f);
     }
   }
 }

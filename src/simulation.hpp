@@ -38,6 +38,8 @@ struct ToleranceScale {
   double flight = 3.0;      // ascent and descent
   double straighten = 3.0;  // from touchdown to t_end
   bool operator==(const ToleranceScale&) const = default;
+  // rtol and atol as they are in every phase.
+  static constexpr ToleranceScale uniform() { return {1.0, 1.0, 1.0, 1.0}; }
 };
 
 struct SimOptions {

@@ -17,7 +17,7 @@ Result run(Integrator integ, double rtol, double atol, bool uniform = false) {
   p.sim.integrator = integ;
   p.sim.rtol = rtol;
   p.sim.atol = atol;
-  if (uniform) p.sim.tol_scale = {1.0, 1.0, 1.0, 1.0};
+  if (uniform) p.sim.tol_scale = ToleranceScale::uniform();
   return simulate(p);
 }
 
@@ -123,7 +123,7 @@ TEST(WorkPrecision, EnergyConvergesAcrossSignChangesOfThePower) {
 TEST(WorkPrecision, EachPhaseTakesItsOwnToleranceScale) {
   auto with = [](double ToleranceScale::*field, double k) {
     Params p;
-    p.sim.tol_scale = {1.0, 1.0, 1.0, 1.0};
+    p.sim.tol_scale = ToleranceScale::uniform();
     p.sim.tol_scale.*field = k;
     return simulate(p);
   };
