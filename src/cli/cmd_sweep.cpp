@@ -145,10 +145,10 @@ Sweep prepare(const SweepOptions& o) {
   s.header = results_header(keys, s.shard.has_value());
   s.info.config = o.config;
   s.info.sets = o.sets;
-  const bool feet = written_feet_keys(base);  // the feet keys only where used: sweep.json's bytes
+  const WrittenKeys shown =
+      written_keys(base);  // feet, forward keys where used: sweep.json's bytes
   for (const Entry& e : table())
-    if (feet || !e.row->feet_only)
-      s.info.params.emplace_back(e.spec.path, get_value(base, e.spec.path));
+    if (shown.shows(*e.row)) s.info.params.emplace_back(e.spec.path, get_value(base, e.spec.path));
   s.info.grid = g;
   s.info.points_total = s.total;
   s.info.shard = s.shard;

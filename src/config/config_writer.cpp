@@ -48,9 +48,9 @@ void emit(const Node& n, int depth, std::string& out) {
 
 std::string to_yaml(const Params& p) {
   Node root;
-  const bool feet = written_feet_keys(p);
+  const WrittenKeys shown = written_keys(p);
   for (const Entry& e : table()) {
-    if (e.row->feet_only && !feet) continue;  // the paper's configs keep their text
+    if (!shown.shows(*e.row)) continue;  // the paper's configs keep their text
     const KeySpec& k = e.spec;
     Node* node = &root;
     std::string_view path = k.path;

@@ -23,9 +23,9 @@ json num(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 json config_json(const Params& p) {
   json root = json::object();
-  const bool feet = written_feet_keys(p);
+  const WrittenKeys shown = written_keys(p);
   for (const ParamRow& r : param_table()) {
-    if (!r.config_key || (r.feet_only && !feet)) continue;
+    if (!r.config_key || !shown.shows(r)) continue;
     json* node = &root;
     std::size_t start = 0;
     for (;;) {
@@ -125,6 +125,14 @@ json summary_json(const Result& r, const Params& p) {
                {"thrust_duration_s", num(s.thrust_duration)},
                {"flight_duration_s", num(s.flight_duration)},
                {"touchdowns", s.touchdowns}};
+  if (r.feet && r.feet->forward) {  // forward jumps only (docs/forward.md)
+    const ForwardSummary& f = *r.feet->forward;
+    j["jump"]["distance_m"] = num(f.distance);
+    j["jump"]["takeoff_com_velocity_x_mps"] = num(f.takeoff_com_velocity_x);
+    j["jump"]["takeoff_angle_rad"] = num(f.takeoff_angle);
+    j["jump"]["peak_friction_ratio"] = num(f.peak_friction_ratio);
+    j["jump"]["peak_friction_ratio_s"] = num(f.peak_friction_ratio_t);
+  }
   j["ground_reaction"] = {{"initial_N", num(s.R_y_initial)},
                           {"peak_N", num(s.R_y_peak)},
                           {"min_support_N", num(s.R_y_min_support)},

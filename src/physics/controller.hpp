@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "foot.hpp"
+#include "forward_control.hpp"
 
 namespace jumpsim {
 
@@ -46,6 +47,7 @@ struct ControlParams {
   double torque_limit = 0.0;  // optional |Γb_act| limit outside the crouch, N·m (0 = off)
   LandingControl landing;     // the knee's law from the first contact on
   AnkleControl ankle;         // the ankle's laws, with feet only (biped.foot.mass > 0)
+  ForwardControl forward;     // the forward jump, with feet only (docs/forward.md)
   bool operator==(const ControlParams&) const = default;
 };
 

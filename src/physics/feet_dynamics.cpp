@@ -105,13 +105,20 @@ int kkt_matrix(const Mat6& D, const ContactRows& c, bool hip_solved, const Row6&
   return k;
 }
 
-// The ankle's row: φ̈a = α̈1 − β̈ (locked) or ẍ_G (com_x), and its J̇ q̇.
-Row6 ankle_row(const FeetModel& m, const Vec6& q, const Vec6& qd, AnkleMode ankle, double& jdqd) {
+// The ankle's row: φ̈a = α̈1 − β̈ (locked), ẍ_G (com_x) or ẍ_G − r ÿ_G (force_ratio), and its
+// J̇ q̇.
+Row6 ankle_row(const FeetModel& m, const Vec6& q, const Vec6& qd, AnkleMode ankle, double& jdqd,
+               double r = 0.0) {
   Row6 J = Row6::Zero();
   jdqd = 0.0;
   if (ankle == AnkleMode::com_x) {
     J = com_jacobian(m, q).row(0);
     jdqd = com_jdot_qdot(m, q, qd).x();
+  } else if (ankle == AnkleMode::force_ratio) {
+    const auto JG = com_jacobian(m, q);
+    const Vec2 jd = com_jdot_qdot(m, q, qd);
+    J = JG.row(0) - r * JG.row(1);
+    jdqd = jd.x() - r * jd.y();
   } else {
     J[kAlpha1] = 1.0;
     J[kBeta] = -1.0;
@@ -136,7 +143,7 @@ FeetAccel feet_dynamics(const FeetModel& m, const Vec6& q, const Vec6& qd, const
   Row6 J_hip = Row6::Zero();
   double hip_jdqd = 0.0, ankle_jdqd = 0.0;
   if (hip_solved) hip_row(m, q, qd, in.hip, J_hip, hip_jdqd);
-  const Row6 J_ankle = ankle_row(m, q, qd, in.ankle, ankle_jdqd);
+  const Row6 J_ankle = ankle_row(m, q, qd, in.ankle, ankle_jdqd, in.ankle_ratio);
   const Eigen::Vector3d moment =
       in.hip == HipMode::momentum ? moment_row(m, q, c) : Eigen::Vector3d::Zero();
   MatK A;

@@ -26,7 +26,9 @@ enum class FootContact { none, toe, heel, flat };
 enum class HipMode { com_x, ankle_x, momentum, given };
 // The ankle: Γa given, locked (φ̈a = ankle_target), or com_x (ẍ_G = ankle_target: the flat foot's
 // ankle strategy, the centre of pressure anywhere on the sole; then the hip is HipMode::given).
-enum class AnkleMode { given, locked, com_x };
+// force_ratio (the forward push, docs/forward.md): ẍ_G − r ÿ_G = ankle_target, with r =
+// ankle_ratio: for ankle_target = r g the ground force's ratio R_x/R_y is r.
+enum class AnkleMode { given, locked, com_x, force_ratio };
 
 struct FeetInput {
   FootContact contact = FootContact::flat;
@@ -37,6 +39,7 @@ struct FeetInput {
   double hip_target = 0.0;  // ẍ_G (com_x, m/s²), the ankle's ẍ (ankle_x), or Ḣ_G (momentum, N·m)
   AnkleMode ankle = AnkleMode::given;
   double ankle_target = 0.0;  // φ̈a of a locked ankle (rad/s²) or ẍ_G (com_x, m/s²)
+  double ankle_ratio = 0.0;   // r of AnkleMode::force_ratio
 };
 
 struct FeetAccel {

@@ -13,6 +13,8 @@
 #include "energy.hpp"
 #include "feet_dynamics.hpp"
 #include "feet_phases.hpp"
+#include "forward_friction.hpp"
+#include "forward_law.hpp"
 
 namespace jumpsim {
 
@@ -73,6 +75,8 @@ class FeetJump {
   std::optional<FeetGuard> locate(double t0, double t1, const X& x1, const Eval& e1, double& te);
   void accept(double t1, const X& x1, const Eval& e1);
   void at_event(std::optional<FeetGuard> fired, double te);
+  bool slipped(double t, const X& x, const Eval& e);
+  bool slipped_impulse(double t, const X& x, const Vec2& I);
 
   const Params& p_;
   FeetModel m_;
@@ -128,6 +132,8 @@ Eval FeetJump::eval(const X& x) const {
     in.ankle_target = -(2 * kAnkleComRate * G.dx + kAnkleComRate * kAnkleComRate * (G.x - x_ref_));
     in.Gamma_c = kTrunkKp * q[kAlpha3] + kTrunkKv * qd[kAlpha3] + e.Gc_s;
   }
+  if (f_.forward)
+    forward_law(m_, p_.control.forward, phase_, q, qd, kMomentumRate, e.Gc_s, x_ref_, in);
   e.a = feet_dynamics(m_, q, qd, in);
   e.Gc_act = e.a.Gamma_c - e.Gc_s;
   return e;
@@ -305,6 +311,7 @@ void FeetJump::impact(FootContact after, double t, X& x, bool first) {
   const FeetImpact imp = first ? feet_impact(m_, q, qdm, after, HipMode::com_x, AnkleMode::given)
                                : feet_impact(m_, q, qdm, after, HipMode::given, AnkleMode::com_x);
   const double I = imp.I_toe.y() + imp.I_heel.y();
+  if (slipped_impulse(t, x, imp.I_toe + imp.I_heel)) return;
   if (!(I > 0.0)) {
     fail(Status::pulling_ground, fmt::format("the impact impulse {} N·s would pull", I), t, x);
     return;
@@ -347,6 +354,13 @@ void FeetJump::act(FeetGuard g, double t, X& x) {
       }
       return;
     case FeetPhase::thrust:
+      if (f_.forward && flat_takeoff(m_, eval(x).a)) {
+        // The forward push leaves from flat feet (forward_law.hpp): the take-off as from the toe
+        // (the same energy group), with no heel_off.
+        phase_ = FeetPhase::heel_rise;
+        act(FeetGuard::toe_unload, t, x);
+        return;
+      }
       if (g == FeetGuard::heel_unload) {
         f_.heel_off = t;
         go(FeetPhase::heel_rise, "heel_off");
@@ -361,6 +375,11 @@ void FeetJump::act(FeetGuard g, double t, X& x) {
         S.takeoff = t;
         S.thrust_duration = t - S.thrust_start;
         S.takeoff_com_velocity = before.G.dy;
+        if (f_.forward) {
+          f_.forward->takeoff_com_velocity_x = before.G.dx;
+          f_.forward->takeoff_angle = std::atan2(before.G.dy, before.G.dx);
+          f_.forward->takeoff_toe_x = sole_point(m_, q_of(x), toe_s(m_)).x();
+        }
         beta_takeoff_ = x[kBeta];
         go(FeetPhase::flight_ascent, "takeoff");
       } else {
@@ -392,6 +411,8 @@ void FeetJump::act(FeetGuard g, double t, X& x) {
         r_.summary.flight_duration = t - r_.summary.takeoff;
         r_.summary.touchdowns = 1;
         f_.first_contact = roll_ == FootContact::toe ? "toe" : "heel";
+        if (f_.forward)
+          f_.forward->distance = sole_point(m_, q, toe_s(m_)).x() - f_.forward->takeoff_toe_x;
         touched_ = true;
         impact(roll_, t, x, true);
         if (!done_) go(FeetPhase::foot_roll, "touchdown_" + f_.first_contact);
@@ -495,6 +516,7 @@ std::optional<FeetGuard> FeetJump::locate(double t0, double t1, const X& x1, con
 void FeetJump::accept(double t1, const X& x1, const Eval& e1) {
   emit_until(t1, true);
   observe(t1, x1, e1);
+  if (slipped(t1, x1, e1)) return;
   for (int i = 0; i < row().guard_count; ++i)
     g0_[static_cast<std::size_t>(i)] = guard(row().guards[static_cast<std::size_t>(i)], x1, e1);
   const Vec6 q = q_of(x1);
@@ -509,6 +531,7 @@ void FeetJump::at_event(std::optional<FeetGuard> fired, double te) {
   st_.calc_state(te, xe);
   emit_until(te, !fired);
   observe(te, xe, eval(xe));
+  if (f_.forward && slipped(te, xe, eval(xe))) return;
   if (!fired) {
     if (phase_ == FeetPhase::straighten) return finish(te, xe);
     fail(phase_ <= FeetPhase::crouch      ? Status::crouch_not_converged
@@ -526,10 +549,35 @@ void FeetJump::at_event(std::optional<FeetGuard> fired, double te) {
   if (!done_) st_.initialize(xe, te, 1e-6);
 }
 
+// The forward jump's friction check on the ground force of a contact phase (docs/forward.md):
+// true where it slipped (the run ends).
+bool FeetJump::slipped(double t, const X& x, const Eval& e) {
+  if (!f_.forward || contact() == FootContact::none || done_) return false;
+  const Vec2 R = e.a.R_toe + e.a.R_heel;
+  const auto why = friction_check(*f_.forward, p_.control.forward.friction, t, R.x(), R.y(),
+                                  1e-6 * m_.M * m_.g, "the ground force");
+  if (why) fail(Status::slip, *why, t, x);
+  return why.has_value();
+}
+
+// The same on an impact's impulse on the foot.
+bool FeetJump::slipped_impulse(double t, const X& x, const Vec2& I) {
+  if (!f_.forward) return false;
+  const auto why = friction_check(*f_.forward, p_.control.forward.friction, t, I.x(), I.y(), 0.0,
+                                  "the impact's impulse");
+  if (why) fail(Status::slip, *why, t, x);
+  return why.has_value();
+}
+
 Result FeetJump::run() {
   X x{};
   x[kAnkleX] = -m_.Kf / m_.M;  // x_G = 0: the foot's centre of mass is ahead of the ankle
   x[kAnkleY] = m_.foot.height;
+  if (forward_jump(p_.control.forward)) {  // the forward jump's leaning start (docs/forward.md)
+    f_.forward.emplace();
+    const Vec6 q0 = forward_start(m_, p_.control.forward);
+    for (int i = 0; i < 6; ++i) x[static_cast<std::size_t>(i)] = q0[i];
+  }
   yG0_ = centre_of_mass(m_, q_of(x), qd_of(x)).y;
   const SimOptions& o = p_.sim;
   const Eval e0 = eval(x);

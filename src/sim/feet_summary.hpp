@@ -4,7 +4,10 @@
 
 #include <array>
 #include <cmath>
+#include <optional>
 #include <string>
+
+#include "forward_summary.hpp"
 
 namespace jumpsim {
 
@@ -24,7 +27,8 @@ struct FeetSummary {
   double peak_after_first = NAN, peak_after_second = NAN;
   // The centre of pressure while the foot is flat, m, relative to the ankle's projection.
   double cop_min = NAN, cop_max = NAN;
-  double heel_rise_max = 0.0;  // largest height of the heel before take-off, m
+  double heel_rise_max = 0.0;             // largest height of the heel before take-off, m
+  std::optional<ForwardSummary> forward;  // forward jumps only (docs/forward.md)
 };
 
 }  // namespace jumpsim

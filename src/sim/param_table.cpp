@@ -29,9 +29,11 @@ struct Traits {
   std::optional<Phase> tolerance_of;
   bool config_key = true;
   bool feet_only = false;
+  bool forward_only = false;
 };
 constexpr Traits kAfterCrouch{true, std::nullopt, true};
 constexpr Traits kFeet{false, std::nullopt, true, true};
+constexpr Traits kForward{false, std::nullopt, true, false, true};
 
 // The field that the members M... lead to from a Params: (p.*M1).*M2 ...
 template <auto... M>
@@ -56,6 +58,7 @@ ParamRow row(ParamId id, ParamKind kind, std::string path, std::string unit, std
   r.tolerance_of = traits.tolerance_of;
   r.config_key = traits.config_key;
   r.feet_only = traits.feet_only;
+  r.forward_only = traits.forward_only;
   r.copy = [](Params& to, const Params& from) { field<M...>(to) = field<M...>(from); };
   return r;
 }
@@ -138,6 +141,23 @@ void add_foot(std::vector<ParamRow>& t) {
                                        "h, the ankle above the sole", at_least(0), kFeet));
 }
 
+// control.forward.*: the forward jump (docs/forward.md), with feet only.
+void add_forward(std::vector<ParamRow>& t) {
+  using F = ForwardControl;
+  constexpr auto c = &Params::control;
+  constexpr auto f = &ControlParams::forward;
+  t.push_back(number<c, f, &F::acceleration>(
+      ParamId::forward_acceleration, "control.forward.acceleration", "m/s^2",
+      "a of the forward jump: the flat feet's ankle holds R_x/R_y = a/g from the start to the "
+      "heel's rise (x_G accelerates at a where R_y = M g); 0 = the vertical jump; needs feet",
+      closed(-20, 20), kForward));
+  t.push_back(number<c, f, &F::lean>(
+      ParamId::forward_lean, "control.forward.lean", "rad",
+      "theta, the shins' forward tilt about the ankle at the start (alpha1 = -theta; the forward "
+      "jump)",
+      closed(-0.5, 0.5), kForward));
+}
+
 // control.ankle.*: the ankle's laws of the jump with feet (docs/feet.md).
 void add_ankle(std::vector<ParamRow>& t) {
   using A = AnkleControl;
@@ -166,6 +186,7 @@ void add_ankle(std::vector<ParamRow>& t) {
       "kp of the same law to beta^d = 0 (flat), touchdown to heel strike", at_least(0), kFeet));
   t.push_back(number<c, a, &A::landing_kv>(ParamId::ankle_landing_kv, p + "landing_kv", "N·m·s/rad",
                                            "kv of that law", at_least(0), kFeet));
+  add_forward(t);
 }
 
 void add_control(std::vector<ParamRow>& t) {
@@ -252,6 +273,11 @@ void add_landing(std::vector<ParamRow>& t) {
   t.push_back(number<s, g, &G::damping>(ParamId::ground_damping, "landing.compliant.damping", "s/m",
                                         "Hunt-Crossley damping c of that force", at_least(0),
                                         kAfterCrouch));
+  t.push_back(number<&Params::control, &ControlParams::forward, &ForwardControl::friction>(
+      ParamId::friction, "landing.friction", "",
+      "mu: a forward jump whose |R_x| / R_y on the ground (or impulse ratio) exceeds it ends "
+      "with status slip (docs/forward.md)",
+      open_closed(0, 10), kForward));
 }
 
 // simulation.tol_scale.<phase>: the factor of rtol and atol in each phase.
@@ -357,6 +383,12 @@ std::string naming_key(std::string_view text, ParamId key) {
 
 bool written_feet_keys(const Params& p) {
   return has_feet(p.biped.foot) || p.biped.foot != Foot{} || p.control.ankle != AnkleControl{};
+}
+
+bool written_forward_keys(const Params& p) { return p.control.forward != ForwardControl{}; }
+
+WrittenKeys written_keys(const Params& p) {
+  return {written_feet_keys(p), written_forward_keys(p)};
 }
 
 const ParamRow& param_row(ParamId id) { return param_table()[static_cast<std::size_t>(id)]; }

@@ -67,12 +67,15 @@ enum class ParamId : std::uint8_t {
   ankle_flight_kv,
   ankle_landing_kp,
   ankle_landing_kv,
+  forward_acceleration,
+  forward_lean,
   k_knee,
   k_hip,
   contact,
   ground_stiffness,
   ground_exponent,
   ground_damping,
+  friction,
   t_end,
   integrator,
   rtol,
@@ -125,6 +128,9 @@ struct ParamRow {
   // A key of the biped with feet (biped.foot.*, control.ankle.*): configs and summaries show it
   // only where written_feet_keys (the paper's files keep their bytes).
   bool feet_only = false;
+  // A key of the forward jump (control.forward.*, landing.friction): shown only where
+  // written_forward_keys (the vertical jumps' files keep their bytes).
+  bool forward_only = false;
 
   // Accessors, of the kind's: number rows get/set, integer rows get_int/set_int (and get, the
   // count as a number, for its range), choice rows get_text/set_text (false for a text that is
@@ -141,6 +147,16 @@ struct ParamRow {
 // Whether p's configs and summaries show the feet_only keys: the biped has feet, or one of those
 // keys differs from its default.
 bool written_feet_keys(const Params& p);
+// Whether they show the forward_only keys: one of them is not its default (docs/forward.md).
+bool written_forward_keys(const Params& p);
+// Which keys a config or summary of p shows: written_feet_keys and written_forward_keys, once.
+struct WrittenKeys {
+  bool feet = false, forward = false;
+  bool shows(const ParamRow& r) const {
+    return (feet || !r.feet_only) && (forward || !r.forward_only);
+  }
+};
+WrittenKeys written_keys(const Params& p);
 
 // Every row, indexed by ParamId.
 std::span<const ParamRow> param_table();

@@ -81,6 +81,14 @@ void check_params(const Params& p) {
       fail(ParamId::foot_toe, f.toe, "must be > 0 where the biped has feet (the push pivots on it)",
            {ParamId::foot_mass});
   }
+  // The forward jump is built on the feet (docs/forward.md): a point-footed biped has no ankle
+  // to place the centre of pressure, so its lean is a fall and its push leaves the friction cone.
+  if (const ForwardControl& f = p.control.forward; forward_jump(f) && !has_feet(p.biped.foot))
+    fail(ParamId::forward_acceleration, f.acceleration,
+         "needs feet (" + path(ParamId::foot_mass) +
+             " > 0, e.g. configs/forward.yaml): the point-footed biped has no ankle torque to "
+             "hold a lean or a forward push within the friction cone (docs/forward.md)",
+         {ParamId::foot_mass});
   // Each phase's tolerances (rtol, atol times its scale) must stay in rtol's and atol's range.
   for (const ParamRow* r : rows.scales)
     if (const double k = r->get(p); !(k * p.sim.rtol < 1.0 && k * p.sim.atol < 1.0))

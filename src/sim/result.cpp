@@ -25,6 +25,8 @@ std::string_view status_name(Status s) {
       return "cop_outside_foot";
     case Status::foot_lift:
       return "foot_lift";
+    case Status::slip:
+      return "slip";
     case Status::non_finite:
       return "non_finite";
     case Status::step_limit:

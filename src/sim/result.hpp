@@ -27,6 +27,7 @@ enum class Status {
   foot_lift,             // with feet: a pivoting foot would lift or its other end touch down
   non_finite,            // numerical: NaN or Inf in the state
   step_limit,            // numerical: max_steps exceeded or the step size collapsed
+  slip,                  // forward jump: |R_x| > μ R_y on the ground (or the impulses' ratio)
 };
 std::string_view status_name(Status s);
 bool is_numerical_failure(Status s);

@@ -1,0 +1,66 @@
+// The forward jump's leaning start and push law (forward_law.hpp, docs/forward.md).
+#include "forward_law.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace jumpsim {
+
+namespace {
+// The crouch's ankle holds x_G where the lean put it, as the flat foot's ankle after the heel
+// strike does (ẍ_G = −2 a ẋ_G − a² x_G): at the same rate, 3 1/s (docs/feet.md).
+constexpr double kLeanRate = 3.0;
+// Its hip holds the trunk at the lean's tilt, with feet_jump.cpp's trunk gains after the heel
+// strike: Γc = kp α3 + kv α̇3 (N·m/rad, N·m·s/rad).
+constexpr double kTrunkKp = 1000.0, kTrunkKv = 200.0;
+// From touchdown to the heel strike the hip leads x_G over the new foot's ankle at that rate too,
+// its ẍ_G limited to 0.2 g (the vertical jump's 10 1/s asks for a ratio R_x/R_y above 1 there).
+constexpr double kLandingRatio = 0.2;
+}  // namespace
+
+Vec6 forward_start(const FeetModel& m, const ForwardControl& f) {
+  Vec6 q = Vec6::Zero();
+  q[kAlpha1] = -f.lean;
+  q[kAnkleY] = m.foot.height;
+  // x_G = 0: the ankle behind it by what the tilted links and the foot put ahead of it.
+  q[kAnkleX] = -centre_of_mass(m, q, Vec6::Zero()).x;
+  return q;
+}
+
+void forward_law(const FeetModel& m, const ForwardControl& f, FeetPhase p, const Vec6& q,
+                 const Vec6& qd, double momentum_rate, double hip_spring, double x_ref,
+                 FeetInput& in) {
+  if (p == FeetPhase::foot_roll) {  // x_G led over the new foot's ankle gently: R_x = M ẍ_G
+    const CentreOfMass G = centre_of_mass(m, q, qd);
+    const double target = -(2 * kLeanRate * G.dx);
+    (void)x_ref;
+    in.hip_target = std::clamp(target, -kLandingRatio * m.g, kLandingRatio * m.g);
+    return;
+  }
+  if (p != FeetPhase::crouch && p != FeetPhase::thrust && p != FeetPhase::heel_rise) return;
+  if (p == FeetPhase::heel_rise) {  // the ankle passive on the toe (the hip as the feet jump's)
+    in.ankle = AnkleMode::given;
+    in.Gamma_a = 0.0;
+    return;
+  }
+  const CentreOfMass G = centre_of_mass(m, q, qd);
+  if (p == FeetPhase::crouch) {  // the lean held: x_G at 0, ahead of the ankle; the trunk upright
+    in.ankle = AnkleMode::com_x;
+    in.ankle_target = -(2 * kLeanRate * G.dx + kLeanRate * kLeanRate * G.x);
+    in.hip = HipMode::given;
+    in.Gamma_c = kTrunkKp * q[kAlpha3] + kTrunkKv * qd[kAlpha3] + hip_spring;
+    return;
+  }
+  in.hip = HipMode::momentum;
+  in.hip_target = -momentum_rate * angular_momentum_about(m, q, qd, Vec2(G.x, G.y));
+  const double r = f.acceleration / m.g;
+  in.ankle = AnkleMode::force_ratio;
+  in.ankle_ratio = r;
+  in.ankle_target = r * m.g;
+}
+
+bool flat_takeoff(const FeetModel& m, const FeetAccel& a) {
+  return a.R_toe.y() + a.R_heel.y() <= 1e-6 * m.M * m.g;
+}
+
+}  // namespace jumpsim
