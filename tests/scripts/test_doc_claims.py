@@ -32,6 +32,7 @@ PROVENANCE = {
     "docs/cluster.md": "claims; the timings and rates are marked as measurements",
     "docs/config.md": "the generated `jumpsim keys --markdown` table",
     "docs/feet.md": "the tests' limit table and run numbers, marked as measurements; unchecked",
+    "docs/forward.md": "run numbers of configs/forward.yaml, marked as measurements; unchecked",
     "docs/human_data.md": "published figures, read with their sources; no build outputs",
     "docs/landing.md": "measurements of scripts/landing_convergence.py; its run numbers unchecked",
     "docs/model.md": "claims (the defaults of configs/paper.yaml and its jump)",
