@@ -22,7 +22,7 @@ control:
     landing_kp: 50                   # N·m/rad, the foot lowered to flat after touchdown
     landing_kv: 10                   # N·m·s/rad
   forward:
-    acceleration: 0.5                # m/s^2, a: R_x/R_y = a/g on the flat feet in the thrust
-    lean: 0.3                        # rad, the shins' forward tilt at the start
+    acceleration: 1.5                # m/s^2, a: R_x/R_y = a/g on the flat feet in the thrust
+    lean: 0.4                        # rad, the shins' forward tilt at the start
 landing:
   friction: 0.5                      # mu, |R_x| <= mu R_y on the ground, else status slip

@@ -60,14 +60,19 @@ Eigen::Vector3d moment_row(const FeetModel& m, const Vec6& q, const ContactRows&
 }
 
 // The hip's row J_hip and its J̇ q̇ (com_x: x_G; ankle_x: the ankle's x; momentum: none on q̈).
-void hip_row(const FeetModel& m, const Vec6& q, const Vec6& qd, HipMode hip, Row6& J,
-             double& jdqd) {
+void hip_row(const FeetModel& m, const Vec6& q, const Vec6& qd, HipMode hip, Row6& J, double& jdqd,
+             double r = 0.0) {
   if (hip == HipMode::momentum) {
     J = Row6::Zero();
     jdqd = 0.0;
     return;
   }
-  if (hip == HipMode::com_x) {
+  if (hip == HipMode::com_x && r != 0.0) {  // ẍ_G − r ÿ_G (docs/forward.md)
+    const auto JG = com_jacobian(m, q);
+    const Vec2 jd = com_jdot_qdot(m, q, qd);
+    J = JG.row(0) - r * JG.row(1);
+    jdqd = jd.x() - r * jd.y();
+  } else if (hip == HipMode::com_x) {
     J = com_jacobian(m, q).row(0);
     jdqd = com_jdot_qdot(m, q, qd).x();
   } else {
@@ -142,7 +147,7 @@ FeetAccel feet_dynamics(const FeetModel& m, const Vec6& q, const Vec6& qd, const
   const bool ankle_solved = in.ankle != AnkleMode::given;
   Row6 J_hip = Row6::Zero();
   double hip_jdqd = 0.0, ankle_jdqd = 0.0;
-  if (hip_solved) hip_row(m, q, qd, in.hip, J_hip, hip_jdqd);
+  if (hip_solved) hip_row(m, q, qd, in.hip, J_hip, hip_jdqd, in.hip_ratio);
   const Row6 J_ankle = ankle_row(m, q, qd, in.ankle, ankle_jdqd, in.ankle_ratio);
   const Eigen::Vector3d moment =
       in.hip == HipMode::momentum ? moment_row(m, q, c) : Eigen::Vector3d::Zero();

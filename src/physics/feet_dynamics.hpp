@@ -37,6 +37,9 @@ struct FeetInput {
   double Gamma_c = 0.0;  // hip torque, N·m (only with HipMode::given)
   HipMode hip = HipMode::com_x;
   double hip_target = 0.0;  // ẍ_G (com_x, m/s²), the ankle's ẍ (ankle_x), or Ḣ_G (momentum, N·m)
+  // com_x with hip_ratio r ≠ 0: the row ẍ_G − r ÿ_G = hip_target (r g: R_x/R_y = r, the forward
+  // jump's landing, docs/forward.md).
+  double hip_ratio = 0.0;
   AnkleMode ankle = AnkleMode::given;
   double ankle_target = 0.0;  // φ̈a of a locked ankle (rad/s²) or ẍ_G (com_x, m/s²)
   double ankle_ratio = 0.0;   // r of AnkleMode::force_ratio

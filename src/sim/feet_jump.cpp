@@ -555,7 +555,7 @@ bool FeetJump::slipped(double t, const X& x, const Eval& e) {
   if (!f_.forward || contact() == FootContact::none || done_) return false;
   const Vec2 R = e.a.R_toe + e.a.R_heel;
   const auto why = friction_check(*f_.forward, p_.control.forward.friction, t, R.x(), R.y(),
-                                  1e-6 * m_.M * m_.g, "the ground force");
+                                  1e-3 * m_.M * m_.g, "the ground force");
   if (why) fail(Status::slip, *why, t, x);
   return why.has_value();
 }

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -16,7 +17,7 @@ double friction_ratio(double R_x, double R_y) {
 
 std::optional<std::string> friction_check(ForwardSummary& s, double mu, double t, double R_x,
                                           double R_y, double floor, std::string_view what) {
-  if (!(R_y > floor)) return std::nullopt;
+  if (!(R_y > 0.0) || std::max(std::abs(R_x), R_y) <= floor) return std::nullopt;
   const double ratio = friction_ratio(R_x, R_y);
   if (ratio > s.peak_friction_ratio) s.peak_friction_ratio = ratio, s.peak_friction_ratio_t = t;
   if (!(ratio > mu)) return std::nullopt;

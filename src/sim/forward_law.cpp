@@ -13,8 +13,8 @@ constexpr double kLeanRate = 3.0;
 // Its hip holds the trunk at the lean's tilt, with feet_jump.cpp's trunk gains after the heel
 // strike: Γc = kp α3 + kv α̇3 (N·m/rad, N·m·s/rad).
 constexpr double kTrunkKp = 1000.0, kTrunkKv = 200.0;
-// From touchdown to the heel strike the hip leads x_G over the new foot's ankle at that rate too,
-// its ẍ_G limited to 0.2 g (the vertical jump's 10 1/s asks for a ratio R_x/R_y above 1 there).
+// After touchdown x_G is captured at that rate too, as a force ratio limited to 0.2 (the vertical
+// jump's capture at 10 1/s over the ankle asked for R_x/R_y above 1 there).
 constexpr double kLandingRatio = 0.2;
 }  // namespace
 
@@ -30,11 +30,23 @@ Vec6 forward_start(const FeetModel& m, const ForwardControl& f) {
 void forward_law(const FeetModel& m, const ForwardControl& f, FeetPhase p, const Vec6& q,
                  const Vec6& qd, double momentum_rate, double hip_spring, double x_ref,
                  FeetInput& in) {
-  if (p == FeetPhase::foot_roll) {  // x_G led over the new foot's ankle gently: R_x = M ẍ_G
+  if (p == FeetPhase::foot_roll || p == FeetPhase::straighten) {
+    // After touchdown x_G's capture is a force ratio: R_x/R_y = r with r the capture's ẍ_G / g,
+    // limited to ±kLandingRatio, so that a vertical force falling towards 0 (the landing law's)
+    // cannot take the ratio out of the cone. The foot roll's hip damps ẋ_G; the heel strike's
+    // ankle then leads x_G to x_ref, over the new sole's middle (the feet jump's laws otherwise).
     const CentreOfMass G = centre_of_mass(m, q, qd);
-    const double target = -(2 * kLeanRate * G.dx);
-    (void)x_ref;
-    in.hip_target = std::clamp(target, -kLandingRatio * m.g, kLandingRatio * m.g);
+    const double x_err = p == FeetPhase::foot_roll ? 0.0 : G.x - x_ref;
+    const double target = -(2 * kLeanRate * G.dx + kLeanRate * kLeanRate * x_err);
+    const double r = std::clamp(target / m.g, -kLandingRatio, kLandingRatio);
+    if (p == FeetPhase::foot_roll) {
+      in.hip_ratio = r;
+      in.hip_target = r * m.g;
+    } else {
+      in.ankle = AnkleMode::force_ratio;
+      in.ankle_ratio = r;
+      in.ankle_target = r * m.g;
+    }
     return;
   }
   if (p != FeetPhase::crouch && p != FeetPhase::thrust && p != FeetPhase::heel_rise) return;

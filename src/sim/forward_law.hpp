@@ -21,8 +21,10 @@ Vec6 forward_start(const FeetModel& m, const ForwardControl& f);
 // momentum_rate), so that the flight has no rotation. If the heel comes off before the take-off
 // the ankle is passive on the toe (there the force's line through G and the toe sets the ratio:
 // an ankle row for it would be singular where the line's slope is a/g), the hip as the feet
-// jump's (momentum). From touchdown to the heel strike the hip leads x_G to x_ref (over the new
-// foot's ankle) at 3 1/s with |ẍ_G| ≤ 0.2 g. Elsewhere `in` stays the feet jump's.
+// jump's (momentum). After touchdown x_G's capture is a force ratio, R_x/R_y = r = the capture's
+// ẍ_G / g limited to ±0.2: in the foot roll the hip's (com_x with hip_ratio, damping ẋ_G at
+// 3 1/s), after the heel strike the ankle's (force_ratio, leading x_G to x_ref, over the new sole's
+// middle, at 3 1/s). Elsewhere `in` stays the feet jump's.
 void forward_law(const FeetModel& m, const ForwardControl& f, FeetPhase p, const Vec6& q,
                  const Vec6& qd, double momentum_rate, double hip_spring, double x_ref,
                  FeetInput& in);
