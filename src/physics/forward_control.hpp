@@ -5,8 +5,8 @@
 namespace jumpsim {
 
 struct ForwardControl {
-  // a, m/s²: from the start to the heel's rise the flat foot's ankle holds the ground force's
-  // ratio R_x/R_y = a/g (ẍ_G = (a/g)(ÿ_G + g): ẍ_G = a where R_y = M g); 0 = the vertical jump.
+  // a, m/s²: in the thrust the flat feet's ankle holds the ground force's ratio R_x/R_y = a/g
+  // (ẍ_G = (a/g)(ÿ_G + g): ẍ_G = a where R_y = M g); 0 = the vertical jump.
   double acceleration = 0.0;
   // θ, rad: the shins' forward tilt about the ankle at the start (α1 = −θ, the knees bent by θ,
   // the thighs and the trunk upright), so that the centre of pressure the push asks for, behind

@@ -148,14 +148,14 @@ void add_forward(std::vector<ParamRow>& t) {
   constexpr auto f = &ControlParams::forward;
   t.push_back(number<c, f, &F::acceleration>(
       ParamId::forward_acceleration, "control.forward.acceleration", "m/s^2",
-      "a of the forward jump: the flat feet's ankle holds R_x/R_y = a/g from the start to the "
-      "heel's rise (x_G accelerates at a where R_y = M g); 0 = the vertical jump; needs feet",
+      "a of the forward jump: in the thrust the flat feet's ankle holds R_x/R_y = a/g (x_G "
+      "accelerates at a where R_y = M g); 0 = the vertical jump; needs feet",
       closed(-20, 20), kForward));
   t.push_back(number<c, f, &F::lean>(
       ParamId::forward_lean, "control.forward.lean", "rad",
       "theta, the shins' forward tilt about the ankle at the start (alpha1 = -theta; the forward "
       "jump)",
-      closed(-0.5, 0.5), kForward));
+      closed(-1, 1), kForward));
 }
 
 // control.ankle.*: the ankle's laws of the jump with feet (docs/feet.md).
