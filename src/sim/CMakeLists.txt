@@ -26,6 +26,7 @@ add_library(jumpsim_sim
   landing_track.cpp
   simulate.cpp
   feet_jump.cpp
+  feet_stepper.cpp
   steppers/odeint_steppers.cpp
   steppers/implicit_steppers.cpp
   $<TARGET_OBJECTS:jumpsim_rosenbrock4_ublas>

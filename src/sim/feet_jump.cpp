@@ -1,11 +1,11 @@
-// The jump with feet: odeint's dopri5 with dense output, the feet phase table's guards located on
-// it by bisection, the impacts at the first sole point and at the heel strike.
+// The jump with feet: the stepper of simulation.integrator (feet_stepper.hpp; Rodas5P by default)
+// with dense output, the feet phase table's guards located on it by bisection, the impacts at the
+// first sole point and at the heel strike.
 #include "feet_jump.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <boost/numeric/odeint.hpp>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -13,12 +13,12 @@
 #include "energy.hpp"
 #include "feet_dynamics.hpp"
 #include "feet_phases.hpp"
+#include "feet_stepper.hpp"
 
 namespace jumpsim {
 
 namespace {
 
-namespace odeint = boost::numeric::odeint;
 using X = std::array<double, 15>;  // q (6), q̇ (6), ∫|P_a|, ∫|P_b|, ∫|P_c|
 constexpr int kWa = 12, kWb = 13, kWc = 14;
 // The hip's laws (docs/feet.md): in contact M ẍ_G = −M (2a ẋ_G + a² x_G), holding x_G at 0; in
@@ -81,8 +81,7 @@ class FeetJump {
   FootContact roll_ = FootContact::toe;
   Result r_;
   FeetSummary f_;
-  odeint::dense_output_runge_kutta<odeint::controlled_runge_kutta<odeint::runge_kutta_dopri5<X>>>
-      st_;
+  std::unique_ptr<FeetStepper> st_;
   std::array<double, 3> g0_{};   // the watched guards' last values
   std::array<bool, 3> armed_{};  // whether each has been positive in this phase
   std::int64_t k_sample_ = 0;
@@ -218,7 +217,7 @@ void FeetJump::emit_until(double t_hi, bool inclusive) {
     const double t = static_cast<double>(k_sample_) / rate;
     if (t > t_hi || (!inclusive && t == t_hi) || t > p_.sim.t_end) return;
     X x;
-    st_.calc_state(t, x);
+    st_->calc_state(t, x);
     FeetColumns fc;
     const Sample s = sample(t, x, eval(x), &fc);
     sink_(s, fc);
@@ -483,7 +482,7 @@ std::optional<FeetGuard> FeetJump::locate(double t0, double t1, const X& x1, con
     X y;
     while (hi - lo > p_.sim.event_tol) {
       const double mid = 0.5 * (lo + hi);
-      st_.calc_state(mid, y);
+      st_->calc_state(mid, y);
       (guard(g, y, eval(y)) > 0 ? lo : hi) = mid;
     }
     if (hi < te || (hi == te && !fired)) te = hi, fired = g;
@@ -506,7 +505,7 @@ void FeetJump::accept(double t1, const X& x1, const Eval& e1) {
 // The step's end at an event (fired) or at t_end.
 void FeetJump::at_event(std::optional<FeetGuard> fired, double te) {
   X xe;
-  st_.calc_state(te, xe);
+  st_->calc_state(te, xe);
   emit_until(te, !fired);
   observe(te, xe, eval(xe));
   if (!fired) {
@@ -523,7 +522,7 @@ void FeetJump::at_event(std::optional<FeetGuard> fired, double te) {
   emit_row(te, xe);  // and after it, at the same t
   if (static_cast<double>(k_sample_) / p_.sim.sample_rate == te) ++k_sample_;
   enter_armed(te, xe);
-  if (!done_) st_.initialize(xe, te, 1e-6);
+  if (!done_) st_->initialize(xe, te, 1e-6);
 }
 
 Result FeetJump::run() {
@@ -538,28 +537,27 @@ Result FeetJump::run() {
   r_.summary.max_foot_rise = 0.0;
   event("start", 0.0, Phase::crouch, s0, s0);
   observe(0.0, x, e0);
-  auto sys = [this](const X& y, X& dy, double) { rhs(y, dy); };
-  st_ = odeint::make_dense_output(o.atol, o.rtol, o.max_step, odeint::runge_kutta_dopri5<X>());
+  st_ = make_feet_stepper(o, [this](const X& y, X& dy) { rhs(y, dy); });
   double t = 0.0;
   enter_armed(t, x);
-  if (!done_) st_.initialize(x, t, 1e-5);
+  if (!done_) st_->initialize(x, t, 1e-5);
   while (!done_) {
     if (r_.summary.steps >= o.max_steps) {
-      fail(Status::step_limit, "max_steps exceeded", t, st_.current_state());
+      fail(Status::step_limit, "max_steps exceeded", t, st_->current_state());
       break;
     }
     std::pair<double, double> span;
     try {
-      span = st_.do_step(sys);
+      span = st_->do_step();
     } catch (const std::exception& ex) {
-      fail(Status::step_limit, ex.what(), t, st_.current_state());
+      fail(Status::step_limit, ex.what(), t, st_->current_state());
       break;
     }
     ++r_.summary.steps;
     const auto [t0, t1] = span;
-    const X& x1 = st_.current_state();
+    const X& x1 = st_->current_state();
     if (!std::all_of(x1.begin(), x1.end(), [](double v) { return std::isfinite(v); })) {
-      fail(Status::non_finite, "NaN or Inf in the state", t0, st_.current_state());
+      fail(Status::non_finite, "NaN or Inf in the state", t0, st_->current_state());
       break;
     }
     const Eval e1 = eval(x1);

@@ -6,6 +6,8 @@
 #include <limits>
 #include <utility>
 
+#include "enum_text.hpp"
+#include "feet_stepper.hpp"
 #include "number_text.hpp"
 
 namespace jumpsim {
@@ -80,6 +82,11 @@ void check_params(const Params& p) {
     if (!(f.toe > 0))
       fail(ParamId::foot_toe, f.toe, "must be > 0 where the biped has feet (the push pivots on it)",
            {ParamId::foot_mass});
+    if (!feet_integrator_supported(p.sim.integrator))
+      throw InvalidParams(ParamId::integrator, std::string(enum_text(p.sim.integrator)),
+                          "not available where the biped has feet: rodas5p, rosenbrock4_eigen, "
+                          "dopri5 or bulirsch_stoer",
+                          {ParamId::foot_mass});
   }
   // Each phase's tolerances (rtol, atol times its scale) must stay in rtol's and atol's range.
   for (const ParamRow* r : rows.scales)
