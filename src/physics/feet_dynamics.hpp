@@ -15,7 +15,9 @@
 // the rate of the angular momentum about G, equal hip_target: the row (p − G) × λ summed over the
 // contact points — the force line through G for 0, so that a push off the toe leaves H_G as it
 // was; HipMode::given takes Γc as an input (a user's own controller, a passive biped).
-// Fixed-size Eigen throughout: nothing is allocated.
+// The system is solved by its Schur complement on D (symmetric positive definite: a Cholesky
+// factor, then at most 5 unknowns for λ, Γc, Γa), the sines and cosines taken once per solve
+// (FeetTrig). Fixed-size Eigen throughout: nothing is allocated.
 #pragma once
 
 #include "feet_model.hpp"

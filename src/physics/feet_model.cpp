@@ -16,44 +16,85 @@ FeetModel make_feet_model(const Biped& legs, const Foot& foot) {
   return m;
 }
 
+FeetTrig feet_trig_of(const Vec6& q) {
+  FeetTrig tr;
+  tr.legs = trig_of(legs_part(q));
+  tr.sb = std::sin(q[kBeta]);
+  tr.cb = std::cos(q[kBeta]);
+  return tr;
+}
+
 Mat6 inertia_matrix(const FeetModel& m, const Vec6& q) {
+  return inertia_matrix(m, feet_trig_of(q));
+}
+
+Mat6 inertia_matrix(const FeetModel& m, const FeetTrig& tr) {
   // T = T_paper(α, ẋ, ẏ) + ½ m_f |v_A + c_f β̇ u'|² + ½ I_f β̇², u' = (−sin β, cos β).
   Mat6 D = Mat6::Zero();
-  D.bottomRightCorner<5, 5>() = inertia_matrix(m.legs, legs_part(q));
-  const double sb = std::sin(q[kBeta]), cb = std::cos(q[kBeta]);
+  D.bottomRightCorner<5, 5>() = inertia_matrix(m.legs, tr.legs);
   D(kBeta, kBeta) = m.Jf;
-  D(kBeta, kAnkleX) = D(kAnkleX, kBeta) = -m.Kf * sb;
-  D(kBeta, kAnkleY) = D(kAnkleY, kBeta) = m.Kf * cb;
+  D(kBeta, kAnkleX) = D(kAnkleX, kBeta) = -m.Kf * tr.sb;
+  D(kBeta, kAnkleY) = D(kAnkleY, kBeta) = m.Kf * tr.cb;
   D(kAnkleX, kAnkleX) += m.foot.mass;
   D(kAnkleY, kAnkleY) += m.foot.mass;
   return D;
 }
 
-Vec6 coriolis_vector(const FeetModel& m, const Vec6& q, const Vec6& qd) {
-  Vec6 c = Vec6::Zero();
-  const Vec5 q5 = legs_part(q), qd5 = legs_part(qd);
-  Vec5 sq;  // [q̇²] of the paper
-  for (int i = 0; i < 5; ++i) sq[i] = qd5[i] * qd5[i];
-  c.tail<5>() = coriolis_matrix(m.legs, q5) * sq;
+namespace {
+
+// C(q, q̇) q̇ from the sines and cosines: the paper's C(α)[q̇²] (model.hpp's coriolis_matrix, with
+// sin(αi − αj) by the angle-difference identity) and the foot's terms.
+Vec6 coriolis_from(const FeetModel& m, const FeetTrig& tr, const Vec6& qd) {
+  const Model& l = m.legs;
+  const double* s = tr.legs.s;
+  const double* c = tr.legs.c;
+  const double w[3] = {qd[kAlpha1] * qd[kAlpha1], qd[kAlpha2] * qd[kAlpha2],
+                       qd[kAlpha3] * qd[kAlpha3]};
+  const double c12 = l.K2 * l.l1 * (s[0] * c[1] - c[0] * s[1]);
+  const double c13 = l.K3 * l.l1 * (s[0] * c[2] - c[0] * s[2]);
+  const double c23 = l.K3 * l.l2 * (s[1] * c[2] - c[1] * s[2]);
+  Vec6 v;
+  v[kBeta] = 0.0;
+  v[kAlpha1] = c12 * w[1] + c13 * w[2];
+  v[kAlpha2] = -c12 * w[0] + c23 * w[2];
+  v[kAlpha3] = -c13 * w[0] - c23 * w[1];
+  v[kAnkleX] = l.K1 * s[0] * w[0] + l.K2 * s[1] * w[1] + l.K3 * s[2] * w[2];
+  v[kAnkleY] = -(l.K1 * c[0] * w[0] + l.K2 * c[1] * w[1] + l.K3 * c[2] * w[2]);
   // The foot's: d/dt ∂T_f/∂ẋ = m_f ẍ − K_f (sin β β̈ + cos β β̇²), likewise for y; its β row has
   // none (the β̇ ẋ, β̇ ẏ terms of d/dt ∂T_f/∂β̇ and ∂T_f/∂β cancel).
-  const double sb = std::sin(q[kBeta]), cb = std::cos(q[kBeta]), w2 = qd[kBeta] * qd[kBeta];
-  c[kAnkleX] += -m.Kf * cb * w2;
-  c[kAnkleY] += -m.Kf * sb * w2;
-  return c;
+  const double wb = qd[kBeta] * qd[kBeta];
+  v[kAnkleX] += -m.Kf * tr.cb * wb;
+  v[kAnkleY] += -m.Kf * tr.sb * wb;
+  return v;
 }
 
-Vec6 gravity_vector(const FeetModel& m, const Vec6& q) {
-  Vec6 G = Vec6::Zero();
-  G.tail<5>() = gravity_vector(m.legs, legs_part(q));
-  // V_f = m_f g (y + c_f sin β).
-  G[kBeta] = m.Kf * m.g * std::cos(q[kBeta]);
-  G[kAnkleY] += m.foot.mass * m.g;
+Vec6 gravity_from(const FeetModel& m, const FeetTrig& tr) {
+  const Model& l = m.legs;
+  Vec6 G;
+  // The paper's g E [sin q]; V_f = m_f g (y + c_f sin β).
+  G[kBeta] = m.Kf * m.g * tr.cb;
+  G[kAlpha1] = -l.K1 * l.g * tr.legs.s[0];
+  G[kAlpha2] = -l.K2 * l.g * tr.legs.s[1];
+  G[kAlpha3] = -l.K3 * l.g * tr.legs.s[2];
+  G[kAnkleX] = 0.0;
+  G[kAnkleY] = l.M * l.g + m.foot.mass * m.g;
   return G;
 }
 
+}  // namespace
+
+Vec6 coriolis_vector(const FeetModel& m, const Vec6& q, const Vec6& qd) {
+  return coriolis_from(m, feet_trig_of(q), qd);
+}
+
+Vec6 gravity_vector(const FeetModel& m, const Vec6& q) { return gravity_from(m, feet_trig_of(q)); }
+
 Vec6 bias_vector(const FeetModel& m, const Vec6& q, const Vec6& qd) {
-  return coriolis_vector(m, q, qd) + gravity_vector(m, q);
+  return bias_vector(m, feet_trig_of(q), qd);
+}
+
+Vec6 bias_vector(const FeetModel& m, const FeetTrig& tr, const Vec6& qd) {
+  return coriolis_from(m, tr, qd) + gravity_from(m, tr);
 }
 
 Eigen::Matrix<double, 6, 3> torque_matrix() {
@@ -70,13 +111,21 @@ Eigen::Matrix<double, 6, 3> torque_matrix() {
 }
 
 Vec2 sole_point(const FeetModel& m, const Vec6& q, double s) {
-  const double sb = std::sin(q[kBeta]), cb = std::cos(q[kBeta]), h = m.foot.height;
+  return sole_point(m, feet_trig_of(q), q, s);
+}
+
+Vec2 sole_point(const FeetModel& m, const FeetTrig& tr, const Vec6& q, double s) {
+  const double sb = tr.sb, cb = tr.cb, h = m.foot.height;
   // A − h n + s u, n = (−sin β, cos β), u = (cos β, sin β).
   return {q[kAnkleX] + h * sb + s * cb, q[kAnkleY] - h * cb + s * sb};
 }
 
 Jac2x6 sole_jacobian(const FeetModel& m, const Vec6& q, double s) {
-  const double sb = std::sin(q[kBeta]), cb = std::cos(q[kBeta]), h = m.foot.height;
+  return sole_jacobian(m, feet_trig_of(q), s);
+}
+
+Jac2x6 sole_jacobian(const FeetModel& m, const FeetTrig& tr, double s) {
+  const double sb = tr.sb, cb = tr.cb, h = m.foot.height;
   Jac2x6 J = Jac2x6::Zero();
   J(0, kBeta) = h * cb - s * sb;
   J(1, kBeta) = h * sb + s * cb;
@@ -86,14 +135,22 @@ Jac2x6 sole_jacobian(const FeetModel& m, const Vec6& q, double s) {
 }
 
 Vec2 sole_jdot_qdot(const FeetModel& m, const Vec6& q, const Vec6& qd, double s) {
-  const double sb = std::sin(q[kBeta]), cb = std::cos(q[kBeta]), h = m.foot.height;
+  return sole_jdot_qdot(m, feet_trig_of(q), qd, s);
+}
+
+Vec2 sole_jdot_qdot(const FeetModel& m, const FeetTrig& tr, const Vec6& qd, double s) {
+  const double sb = tr.sb, cb = tr.cb, h = m.foot.height;
   const double w2 = qd[kBeta] * qd[kBeta];
   return {(-h * sb - s * cb) * w2, (h * cb - s * sb) * w2};
 }
 
 CentreOfMass centre_of_mass(const FeetModel& m, const Vec6& q, const Vec6& qd) {
-  const CentreOfMass L = centre_of_mass(m.legs, legs_part(q), legs_part(qd));
-  const double sb = std::sin(q[kBeta]), cb = std::cos(q[kBeta]), mf = m.foot.mass;
+  return centre_of_mass(m, feet_trig_of(q), q, qd);
+}
+
+CentreOfMass centre_of_mass(const FeetModel& m, const FeetTrig& tr, const Vec6& q, const Vec6& qd) {
+  const CentreOfMass L = centre_of_mass(m.legs, tr.legs, legs_part(q), legs_part(qd));
+  const double sb = tr.sb, cb = tr.cb, mf = m.foot.mass;
   const double c = m.foot.com, w = qd[kBeta];
   CentreOfMass G;
   G.x = (m.legs.M * L.x + mf * (q[kAnkleX] + c * cb)) / m.M;
@@ -103,16 +160,18 @@ CentreOfMass centre_of_mass(const FeetModel& m, const Vec6& q, const Vec6& qd) {
   return G;
 }
 
-Jac2x6 com_jacobian(const FeetModel& m, const Vec6& q) {
+Jac2x6 com_jacobian(const FeetModel& m, const Vec6& q) { return com_jacobian(m, feet_trig_of(q)); }
+
+Jac2x6 com_jacobian(const FeetModel& m, const FeetTrig& tr) {
   const Model& l = m.legs;
   const double K[3] = {l.K1, l.K2, l.K3};
   Jac2x6 J = Jac2x6::Zero();
   // M x_G = M x − Σ Ki sin αi + K_f cos β, M y_G = M y + Σ Ki cos αi + K_f sin β.
-  J(0, kBeta) = -m.Kf * std::sin(q[kBeta]) / m.M;
-  J(1, kBeta) = m.Kf * std::cos(q[kBeta]) / m.M;
+  J(0, kBeta) = -m.Kf * tr.sb / m.M;
+  J(1, kBeta) = m.Kf * tr.cb / m.M;
   for (int i = 0; i < 3; ++i) {
-    J(0, kAlpha1 + i) = -K[i] * std::cos(q[kAlpha1 + i]) / m.M;
-    J(1, kAlpha1 + i) = -K[i] * std::sin(q[kAlpha1 + i]) / m.M;
+    J(0, kAlpha1 + i) = -K[i] * tr.legs.c[i] / m.M;
+    J(1, kAlpha1 + i) = -K[i] * tr.legs.s[i] / m.M;
   }
   J(0, kAnkleX) = 1.0;
   J(1, kAnkleY) = 1.0;
@@ -120,14 +179,18 @@ Jac2x6 com_jacobian(const FeetModel& m, const Vec6& q) {
 }
 
 Vec2 com_jdot_qdot(const FeetModel& m, const Vec6& q, const Vec6& qd) {
+  return com_jdot_qdot(m, feet_trig_of(q), qd);
+}
+
+Vec2 com_jdot_qdot(const FeetModel& m, const FeetTrig& tr, const Vec6& qd) {
   const Model& l = m.legs;
   const double K[3] = {l.K1, l.K2, l.K3};
   const double wb = qd[kBeta] * qd[kBeta];
-  Vec2 a(-m.Kf * std::cos(q[kBeta]) * wb, -m.Kf * std::sin(q[kBeta]) * wb);
+  Vec2 a(-m.Kf * tr.cb * wb, -m.Kf * tr.sb * wb);
   for (int i = 0; i < 3; ++i) {
     const double w = qd[kAlpha1 + i] * qd[kAlpha1 + i];
-    a.x() += K[i] * std::sin(q[kAlpha1 + i]) * w;
-    a.y() += -K[i] * std::cos(q[kAlpha1 + i]) * w;
+    a.x() += K[i] * tr.legs.s[i] * w;
+    a.y() += -K[i] * tr.legs.c[i] * w;
   }
   return a / m.M;
 }

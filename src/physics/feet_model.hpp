@@ -46,15 +46,25 @@ FeetModel make_feet_model(const Biped& legs, const Foot& foot);
 // The paper's coordinates (α1, α2, α3, x, y) of q, (x, y) the ankle.
 inline Vec5 legs_part(const Vec6& q) { return q.tail<5>(); }
 
+// sin and cos of β, α1, α2, α3, the model's only transcendental part: feet_dynamics computes them
+// once per evaluation and takes every matrix below from them (the q overloads call feet_trig_of).
+struct FeetTrig {
+  Trig legs;  // α1, α2, α3
+  double sb, cb;
+};
+FeetTrig feet_trig_of(const Vec6& q);
+
 // Inertia matrix D(q), symmetric positive definite (docs/feet.md: the paper's D on the last five
 // coordinates, with m_f added to the ankle's, and the foot's row J_f, −K_f sin β, K_f cos β).
 Mat6 inertia_matrix(const FeetModel& m, const Vec6& q);
+Mat6 inertia_matrix(const FeetModel& m, const FeetTrig& tr);
 // C(q, q̇) q̇: the velocity terms of Lagrange's equations.
 Vec6 coriolis_vector(const FeetModel& m, const Vec6& q, const Vec6& qd);
 // G(q) = ∂V/∂q.
 Vec6 gravity_vector(const FeetModel& m, const Vec6& q);
 // h = C(q, q̇) q̇ + G(q): everything of D q̈ + h = B Γ + Jcᵀ R that is not D q̈ or a force.
 Vec6 bias_vector(const FeetModel& m, const Vec6& q, const Vec6& qd);
+Vec6 bias_vector(const FeetModel& m, const FeetTrig& tr, const Vec6& qd);
 // B: the generalized force of the joint torques, columns (Γa, Γb, Γc) — each the gradient of its
 // joint angle (φa, φb, φc) in q.
 Eigen::Matrix<double, 6, 3> torque_matrix();
@@ -71,13 +81,19 @@ inline double feet_hip_rate(const Vec6& qd) { return hip_rate(legs_part(qd)); }
 inline double toe_s(const FeetModel& m) { return m.foot.toe; }
 inline double heel_s(const FeetModel& m) { return -m.foot.heel; }
 Vec2 sole_point(const FeetModel& m, const Vec6& q, double s);
+Vec2 sole_point(const FeetModel& m, const FeetTrig& tr, const Vec6& q, double s);
 Jac2x6 sole_jacobian(const FeetModel& m, const Vec6& q, double s);
+Jac2x6 sole_jacobian(const FeetModel& m, const FeetTrig& tr, double s);
 Vec2 sole_jdot_qdot(const FeetModel& m, const Vec6& q, const Vec6& qd, double s);
+Vec2 sole_jdot_qdot(const FeetModel& m, const FeetTrig& tr, const Vec6& qd, double s);
 
 // Centre of mass of the whole biped (feet included), its velocity; Jacobian and J̇ q̇.
 CentreOfMass centre_of_mass(const FeetModel& m, const Vec6& q, const Vec6& qd);
+CentreOfMass centre_of_mass(const FeetModel& m, const FeetTrig& tr, const Vec6& q, const Vec6& qd);
 Jac2x6 com_jacobian(const FeetModel& m, const Vec6& q);
+Jac2x6 com_jacobian(const FeetModel& m, const FeetTrig& tr);
 Vec2 com_jdot_qdot(const FeetModel& m, const Vec6& q, const Vec6& qd);
+Vec2 com_jdot_qdot(const FeetModel& m, const FeetTrig& tr, const Vec6& qd);
 
 // Every joint and sole point (for outputs and drawings).
 struct FeetPose {

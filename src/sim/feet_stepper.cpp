@@ -27,8 +27,18 @@ constexpr int kQ = 6;  // positions, then as many velocities, then the quadratur
 // ∂ṗ/∂v = I) and no entry of f reads the quadratures, so J has the mechanical structure that lets
 // the stepper solve a 6×6 system instead of 15×15 (stepper_rosenbrock.hpp); the velocity and
 // quadrature rows are forward differences, one right-hand side per position and velocity.
+//
+// A difference at the round-off of f is set to 0. The accelerations come out of one constrained
+// solve, each with an error of some ulp of the terms that cancel in it — of gravity's size at
+// least (the biped at rest) or of the largest acceleration: an entry that is only that error over
+// h (≈ 1e-5 1/s²) would drive a coordinate the contact holds (β of the flat foot: its true row is
+// 0) by 4e-12 rad over a jump (2e-15 without such entries, dopri5 4e-16). An entry below kNoise ·
+// max(|q̈|, kAccFloor) / h ≈ 1.5e-4 1/s² is below 3e-9 of c² = 1/(γh)² at the largest step (max_step
+// 0.02 s), and c² dominates cI − J.
 struct DifferencedSystem {
   const FeetRhs* f;
+  static constexpr double kNoise = 1024 * std::numeric_limits<double>::epsilon();
+  static constexpr double kAccFloor = 10.0;  // m/s², rad/s²: gravity's size
 
   void rhs(const double* x, double* dxdt) const {
     FeetState xs, d;
@@ -40,6 +50,12 @@ struct DifferencedSystem {
   void jacobian(const double* x, const double* f0, double* J) const {
     std::fill_n(J, kN * kN, 0.0);
     for (int i = 0; i < kQ; ++i) J[i * kN + kQ + i] = 1.0;
+    // The round-off scale of each differenced row: the largest acceleration for the acceleration
+    // rows, each quadrature's own rate for its row.
+    double acc = kAccFloor;
+    for (int i = kQ; i < 2 * kQ; ++i) acc = std::max(acc, std::abs(f0[i]));
+    double noise[kN] = {};
+    for (int i = kQ; i < kN; ++i) noise[i] = kNoise * (i < 2 * kQ ? acc : std::abs(f0[i]));
     FeetState xs, d;
     std::copy_n(x, kN, xs.begin());
     const double root_eps = std::sqrt(std::numeric_limits<double>::epsilon());
@@ -51,7 +67,10 @@ struct DifferencedSystem {
       xs[uj] = xj + h;
       (*f)(xs, d);
       xs[uj] = xj;
-      for (int i = kQ; i < kN; ++i) J[i * kN + j] = (d[static_cast<std::size_t>(i)] - f0[i]) / h;
+      for (int i = kQ; i < kN; ++i) {
+        const double df = d[static_cast<std::size_t>(i)] - f0[i];
+        J[i * kN + j] = std::abs(df) <= noise[i] ? 0.0 : df / h;
+      }
     }
   }
 };
