@@ -2,6 +2,7 @@
 #include "feet_model.hpp"
 
 #include <cmath>
+#include <cstring>
 
 namespace jumpsim {
 
@@ -17,10 +18,24 @@ FeetModel make_feet_model(const Biped& legs, const Foot& foot) {
 }
 
 FeetTrig feet_trig_of(const Vec6& q) {
+  // The last angles' sines and cosines, one per thread: a right-hand side asks for them at one q
+  // several times (the controller's centre of mass, the dynamics, the angular momentum), and a
+  // forward-difference Jacobian's velocity columns at the same q again. The angles are compared
+  // bit for bit (−0 and NaN too), so the result is what computing it again would give.
+  struct Memo {
+    std::array<double, 4> angles;
+    FeetTrig tr;
+    bool valid = false;
+  };
+  thread_local Memo memo;
+  const std::array<double, 4> angles = {q[kBeta], q[kAlpha1], q[kAlpha2], q[kAlpha3]};
+  if (memo.valid && std::memcmp(angles.data(), memo.angles.data(), sizeof angles) == 0)
+    return memo.tr;
   FeetTrig tr;
   tr.legs = trig_of(legs_part(q));
   tr.sb = std::sin(q[kBeta]);
   tr.cb = std::cos(q[kBeta]);
+  memo = {angles, tr, true};
   return tr;
 }
 
@@ -209,23 +224,22 @@ FeetPose forward_kinematics(const FeetModel& m, const Vec6& q) {
 
 std::array<LinkMotion, 4> link_motions(const FeetModel& m, const Vec6& q, const Vec6& qd) {
   const Biped& b = m.legs.biped;
+  const FeetTrig tr = feet_trig_of(q);
   const Vec2 A(q[kAnkleX], q[kAnkleY]), vA(qd[kAnkleX], qd[kAnkleY]);
-  // Unit vector of a link at angle a from the vertical, (−sin a, cos a), and its rate.
-  auto e = [](double a) { return Vec2(-std::sin(a), std::cos(a)); };
-  auto de = [](double a, double w) { return Vec2(-std::cos(a) * w, -std::sin(a) * w); };
-  const double be = q[kBeta], wb = qd[kBeta];
+  const double wb = qd[kBeta];
   std::array<LinkMotion, 4> L;
-  L[0] = {A + m.foot.com * Vec2(std::cos(be), std::sin(be)),
-          vA + m.foot.com * Vec2(-std::sin(be) * wb, std::cos(be) * wb), m.foot.mass,
-          m.foot.inertia, wb};
+  L[0] = {A + m.foot.com * Vec2(tr.cb, tr.sb), vA + m.foot.com * Vec2(-tr.sb * wb, tr.cb * wb),
+          m.foot.mass, m.foot.inertia, wb};
   const Link* links[3] = {&b.shin, &b.thigh, &b.trunk};
   Vec2 base = A, vbase = vA;  // the link's lower joint
   for (int i = 0; i < 3; ++i) {
-    const double a = q[kAlpha1 + i], w = qd[kAlpha1 + i];
+    const double s = tr.legs.s[i], c = tr.legs.c[i], w = qd[kAlpha1 + i];
+    // The link's unit vector at angle α from the vertical, (−sin α, cos α), and its rate.
+    const Vec2 e(-s, c), de(-c * w, -s * w);
     const Link& k = *links[i];
-    L[1 + i] = {base + k.com * e(a), vbase + k.com * de(a, w), k.mass, k.inertia, w};
-    base += k.length * e(a);
-    vbase += k.length * de(a, w);
+    L[1 + i] = {base + k.com * e, vbase + k.com * de, k.mass, k.inertia, w};
+    base += k.length * e;
+    vbase += k.length * de;
   }
   return L;
 }
