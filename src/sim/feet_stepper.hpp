@@ -34,8 +34,8 @@ class FeetStepper {
 // Whether the jump with feet runs with this integrator.
 bool feet_integrator_supported(Integrator integrator);
 
-// The stepper of o.integrator (o.rtol, o.atol, o.max_step) on f; f must outlive it. Throws
-// std::logic_error for an integrator feet_integrator_supported refuses.
+// The stepper of o.integrator (o.rtol, o.atol, o.max_step) on f, which it keeps (what f refers
+// to must outlive it). Throws std::logic_error for an integrator feet_integrator_supported refuses.
 std::unique_ptr<FeetStepper> make_feet_stepper(const SimOptions& o, FeetRhs f);
 
 }  // namespace jumpsim
