@@ -64,13 +64,18 @@ Eigen::Vector3d moment_row(const FeetModel& m, const FeetTrig& tr, const Vec6& q
 
 // The hip's row J_hip and its J̇ q̇ (com_x: x_G; ankle_x: the ankle's x; momentum: none on q̈).
 void hip_row(const FeetModel& m, const FeetTrig& tr, const Vec6& qd, HipMode hip, Row6& J,
-             double& jdqd) {
+             double& jdqd, double r = 0.0) {
   if (hip == HipMode::momentum) {
     J = Row6::Zero();
     jdqd = 0.0;
     return;
   }
-  if (hip == HipMode::com_x) {
+  if (hip == HipMode::com_x && r != 0.0) {  // ẍ_G − r ÿ_G (docs/forward.md)
+    const auto JG = com_jacobian(m, tr);
+    const Vec2 jd = com_jdot_qdot(m, tr, qd);
+    J = JG.row(0) - r * JG.row(1);
+    jdqd = jd.x() - r * jd.y();
+  } else if (hip == HipMode::com_x) {
     J = com_jacobian(m, tr).row(0);
     jdqd = com_jdot_qdot(m, tr, qd).x();
   } else {
@@ -80,14 +85,20 @@ void hip_row(const FeetModel& m, const FeetTrig& tr, const Vec6& qd, HipMode hip
   }
 }
 
-// The ankle's row: φ̈a = α̈1 − β̈ (locked) or ẍ_G (com_x), and its J̇ q̇.
+// The ankle's row: φ̈a = α̈1 − β̈ (locked), ẍ_G (com_x) or ẍ_G − r ÿ_G (force_ratio), and its
+// J̇ q̇.
 Row6 ankle_row(const FeetModel& m, const FeetTrig& tr, const Vec6& qd, AnkleMode ankle,
-               double& jdqd) {
+               double& jdqd, double r = 0.0) {
   Row6 J = Row6::Zero();
   jdqd = 0.0;
   if (ankle == AnkleMode::com_x) {
     J = com_jacobian(m, tr).row(0);
     jdqd = com_jdot_qdot(m, tr, qd).x();
+  } else if (ankle == AnkleMode::force_ratio) {
+    const auto JG = com_jacobian(m, tr);
+    const Vec2 jd = com_jdot_qdot(m, tr, qd);
+    J = JG.row(0) - r * JG.row(1);
+    jdqd = jd.x() - r * jd.y();
   } else {
     J[kAlpha1] = 1.0;
     J[kBeta] = -1.0;
@@ -246,8 +257,8 @@ FeetAccel feet_dynamics(const FeetModel& m, const Vec6& q, const Vec6& qd, const
   const bool ankle_solved = in.ankle != AnkleMode::given;
   Row6 J_hip = Row6::Zero();
   double hip_jdqd = 0.0, ankle_jdqd = 0.0;
-  if (hip_solved) hip_row(m, tr, qd, in.hip, J_hip, hip_jdqd);
-  const Row6 J_ankle = ankle_row(m, tr, qd, in.ankle, ankle_jdqd);
+  if (hip_solved) hip_row(m, tr, qd, in.hip, J_hip, hip_jdqd, in.hip_ratio);
+  const Row6 J_ankle = ankle_row(m, tr, qd, in.ankle, ankle_jdqd, in.ankle_ratio);
   const Eigen::Vector3d moment =
       in.hip == HipMode::momentum ? moment_row(m, tr, q, c) : Eigen::Vector3d::Zero();
   const Kkt s = kkt_of(c, hip_solved, J_hip, moment, ankle_solved, J_ankle);

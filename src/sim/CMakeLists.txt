@@ -27,6 +27,8 @@ add_library(jumpsim_sim
   simulate.cpp
   feet_jump.cpp
   feet_stepper.cpp
+  forward_friction.cpp
+  forward_law.cpp
   steppers/odeint_steppers.cpp
   steppers/implicit_steppers.cpp
   $<TARGET_OBJECTS:jumpsim_rosenbrock4_ublas>
