@@ -90,7 +90,7 @@ if(JUMPSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
   # GCC 12's -Wmaybe-uninitialized misfires on libstdc++'s own <regex> and <functional> under the
-  # sanitizers' instrumentation at -O1 (std::function moves inside _NFA); the Release build keeps it.
+  # sanitizers' instrumentation (std::function moves inside _NFA); the Release build keeps it.
   target_compile_options(jumpsim_warnings INTERFACE -Wno-maybe-uninitialized)
 endif()
 

@@ -115,10 +115,6 @@ std::unique_ptr<FeetStepper> odeint_feet(FeetRhs f, Inner s) {
 
 }  // namespace
 
-bool feet_integrator_supported(Integrator integrator) {
-  return integrator != Integrator::rosenbrock4;
-}
-
 std::unique_ptr<FeetStepper> make_feet_stepper(const SimOptions& o, FeetRhs f) {
   switch (o.integrator) {
     case Integrator::rodas5p:

@@ -31,8 +31,11 @@ class FeetStepper {
   virtual void calc_state(double t, FeetState& x) const = 0;
 };
 
-// Whether the jump with feet runs with this integrator.
-bool feet_integrator_supported(Integrator integrator);
+// Whether the jump with feet runs with this integrator (inline: check_params, which the config
+// loader's fuzzer compiles alone, asks it).
+inline bool feet_integrator_supported(Integrator integrator) {
+  return integrator != Integrator::rosenbrock4;
+}
 
 // The stepper of o.integrator (o.rtol, o.atol, o.max_step) on f, which it keeps (what f refers
 // to must outlive it). Throws std::logic_error for an integrator feet_integrator_supported refuses.

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <string>
@@ -59,6 +60,15 @@ void resume_to_the_end(const fs::path& d) {
   EXPECT_FALSE(fs::exists(d / "results.csv.lock"));
 }
 
+// The files of d and their bytes.
+std::map<std::string, std::string> files_of(const fs::path& d) {
+  std::map<std::string, std::string> files;
+  if (!fs::exists(d)) return files;
+  for (const auto& e : fs::directory_iterator(d))
+    files[e.path().filename().string()] = slurp(e.path());
+  return files;
+}
+
 // Runs `stop(cmd, ms)` — a shell line stopping the sweep `cmd` after `ms` milliseconds — several
 // times at random moments, resuming after each.
 template <typename Stop>
@@ -71,8 +81,15 @@ void stop_at_random_moments(const std::string& name, int times, Stop stop, bool 
   const fs::path d = fresh_dir(name);
   for (int i = 0; i < times; ++i) {
     const int at = ms(rng);
+    const auto before = files_of(d);
     const CmdResult r = sh(stop(kSlow + sweep(d, i ? "--resume" : ""), at));
     SCOPED_TRACE(name + " at " + std::to_string(at) + " ms");
+    if (r.rc == 130 && r.out.empty()) {
+      // The signal came before the process had its handlers (a slow start: the sanitizer build
+      // on a loaded machine), and its default action ended it: nothing may have changed.
+      EXPECT_EQ(files_of(d), before);
+      continue;
+    }
     if (r.rc == 0) {  // it finished first
       EXPECT_EQ(slurp(d / "results.csv"), reference());
       break;
