@@ -7,9 +7,9 @@ cd "$(dirname "$0")/.."
 build="${JUMPSIM_ASAN_BUILD:-build-asan}"
 jobs="${JUMPSIM_JOBS:-$(nproc)}"
 
-# -Og without -g: the sanitizers need no more. It compiles in about 60 % of -O1's time (the
-# instrumented code is what the optimiser spends its time on: docs/testing.md), and the suite runs
-# in about twice its time (measured: docs/testing.md, "Where CI's time goes").
+# -Og without -g: the sanitizers need no more. A file compiles in 60-70 % of its -O1 time and the
+# suite runs about twice as long, so CI takes about as long either way; a rebuild after an edit is
+# the faster (docs/testing.md, "Where CI's time goes").
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-Og" \
   -DJUMPSIM_SANITIZE=ON -DJUMPSIM_WERROR=ON >/dev/null
 cmake --build "$build" -j"$jobs"

@@ -26,6 +26,7 @@ add_library(jumpsim_sim
   landing_track.cpp
   simulate.cpp
   feet_jump.cpp
+  feet_transitions.cpp
   feet_stepper.cpp
   forward_friction.cpp
   forward_law.cpp
