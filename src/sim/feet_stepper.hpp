@@ -14,7 +14,7 @@
 
 namespace jumpsim {
 
-// q (6), q̇ (6), ∫|P_a|, ∫|P_b|, ∫|P_c| (feet_jump.cpp).
+// q (6), q̇ (6), ∫|P_a|, ∫|P_b|, ∫|P_c| (feet_runner.hpp).
 using FeetState = std::array<double, 15>;
 // f(x): the right-hand side of one phase (autonomous: it does not read t).
 using FeetRhs = std::function<void(const FeetState& x, FeetState& dxdt)>;

@@ -10,7 +10,7 @@ namespace {
 // The crouch's ankle holds x_G where the lean put it, as the flat foot's ankle after the heel
 // strike does (ẍ_G = −2 a ẋ_G − a² x_G): at the same rate, 3 1/s (docs/feet.md).
 constexpr double kLeanRate = 3.0;
-// Its hip holds the trunk at the lean's tilt, with feet_jump.cpp's trunk gains after the heel
+// Its hip holds the trunk at the lean's tilt, with feet_runner.hpp's trunk gains after the heel
 // strike: Γc = kp α3 + kv α̇3 (N·m/rad, N·m·s/rad).
 constexpr double kTrunkKp = 1000.0, kTrunkKv = 200.0;
 // After touchdown x_G is captured at that rate too, as a force ratio limited to 0.2 (the vertical
