@@ -1,6 +1,9 @@
 // The named metrics of a run.
 #include "metrics.hpp"
 
+#include <cmath>
+#include <initializer_list>
+
 namespace jumpsim {
 
 const std::vector<Metric>& metrics() {
@@ -50,9 +53,33 @@ const std::vector<Metric>& metrics() {
   return m;
 }
 
+namespace {
+
+// The forward jump's summary, or none.
+const ForwardSummary* forward_of(const Result& r) {
+  return r.feet && r.feet->forward ? &*r.feet->forward : nullptr;
+}
+
+}  // namespace
+
+const std::vector<Metric>& forward_metrics() {
+  static const std::vector<Metric> m = {
+      {"distance_m", "the toes' x at touchdown less at take-off (forward jump)",
+       [](const Result& r) { return forward_of(r) ? forward_of(r)->distance : NAN; }},
+      {"takeoff_com_velocity_x_mps", "dx_G at take-off (forward jump)",
+       [](const Result& r) { return forward_of(r) ? forward_of(r)->takeoff_com_velocity_x : NAN; }},
+      {"takeoff_angle_rad", "of G's velocity at take-off, from the ground (forward jump)",
+       [](const Result& r) { return forward_of(r) ? forward_of(r)->takeoff_angle : NAN; }},
+      {"peak_friction_ratio", "max |R_x|/R_y on the ground and of the impulses (forward jump)",
+       [](const Result& r) { return forward_of(r) ? forward_of(r)->peak_friction_ratio : NAN; }},
+  };
+  return m;
+}
+
 const Metric* find_metric(std::string_view name) {
-  for (const Metric& m : metrics())
-    if (m.name == name) return &m;
+  for (const auto* list : {&metrics(), &forward_metrics()})
+    for (const Metric& m : *list)
+      if (m.name == name) return &m;
   return nullptr;
 }
 

@@ -21,6 +21,11 @@ struct Metric {
 
 // Each metric reads reported_summary(r): NaN where the run did not reach it.
 const std::vector<Metric>& metrics();
+// The forward jump's (docs/forward.md): targets of `solve`, objectives and constraints of
+// `optimize`, but not columns of results.csv, where they would change every sweep's file; NaN
+// for a run that is not a forward jump.
+const std::vector<Metric>& forward_metrics();
+// The metric of either list with that name, or nullptr.
 const Metric* find_metric(std::string_view name);
 
 }  // namespace jumpsim

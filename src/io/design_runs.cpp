@@ -15,7 +15,8 @@ namespace {
 
 std::string metric_names() {
   std::string s;
-  for (const Metric& m : metrics()) s += (s.empty() ? "" : ", ") + m.name;
+  for (const auto* list : {&metrics(), &forward_metrics()})
+    for (const Metric& m : *list) s += (s.empty() ? "" : ", ") + m.name;
   return s;
 }
 
