@@ -51,7 +51,7 @@ Eval FeetJump::eval(const X& x) const {
   if (r.ankle == AnkleLaw::holds_com) {
     in.ankle = AnkleMode::com_x;
     in.ankle_target = -(2 * kAnkleComRate * G.dx + kAnkleComRate * kAnkleComRate * (G.x - x_ref_));
-    in.Gamma_c = kTrunkKp * q[kAlpha3] + kTrunkKv * qd[kAlpha3] + e.Gc_s;
+    in.Gamma_c = trunk_pd(q[kAlpha3], qd[kAlpha3]) + e.Gc_s;
   }
   if (f_.forward)
     forward_law(m_, p_.control.forward, phase_, q, qd, kMomentumRate, e.Gc_s, x_ref_, in);

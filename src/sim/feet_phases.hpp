@@ -93,6 +93,18 @@ inline const FeetPhaseRow& feet_phase_row(FeetPhase p) {
   return feet_phases_detail::kRows[static_cast<int>(p)];
 }
 
+// The laws that the jump with feet and the forward jump (forward_law.cpp) share. After the heel
+// strike the flat foot's ankle holds x_G over the sole's middle (the hip's law of the contact, at a
+// slower rate a_A: with a = 10 1/s the centre of pressure it asks for lies far behind the heel);
+// the ankle is the paper's passive pivot no more: the centre of pressure may lie anywhere on the
+// sole (docs/feet.md).
+inline constexpr double kAnkleComRate = 3.0;  // a_A, 1/s
+// The hip holding the trunk upright: Γc_act = kp α3 + kv α̇3 (Γc > 0 turns the trunk back).
+inline constexpr double kTrunkKp = 1000.0, kTrunkKv = 200.0;  // N·m/rad, N·m·s/rad
+inline double trunk_pd(double alpha3, double dalpha3) {
+  return kTrunkKp * alpha3 + kTrunkKv * dalpha3;
+}
+
 // The ankle torque of a law at (β, β̇), N·m; beta_hold is the take-off's foot angle (hold_pd).
 inline double ankle_torque(const AnkleControl& a, AnkleLaw law, double beta, double dbeta,
                            double beta_hold) {

@@ -27,13 +27,8 @@ inline constexpr double kComRate = 10.0;  // a, 1/s
 // the paper's; x_G then follows the centre of pressure forward (docs/feet.md).
 inline constexpr double kMomentumRate = 10.0;                 // k, 1/s
 inline constexpr double kFlightKp = 400.0, kFlightKv = 40.0;  // 1/s², 1/s
-// After the heel strike (straighten) the flat foot's ankle holds x_G over the sole's middle (the
-// hip's law of the contact, at a slower rate a_A: with a = 10 1/s the centre of pressure it asks
-// for lies far behind the heel) and the hip holds the trunk upright: Γc_act = kp α3 + kv α̇3
-// (Γc > 0 turns the trunk back). The ankle is the paper's passive pivot no more: the centre of
-// pressure may lie anywhere on the sole (docs/feet.md).
-inline constexpr double kAnkleComRate = 3.0;                  // a_A, 1/s
-inline constexpr double kTrunkKp = 1000.0, kTrunkKv = 200.0;  // N·m/rad, N·m·s/rad
+// After the heel strike (straighten) the flat foot's ankle holds x_G over the sole's middle at
+// kAnkleComRate and the hip holds the trunk upright (trunk_pd; both in feet_phases.hpp).
 
 inline Vec6 q_of(const X& x) { return Eigen::Map<const Vec6>(x.data()); }
 inline Vec6 qd_of(const X& x) { return Eigen::Map<const Vec6>(x.data() + 6); }

@@ -8,11 +8,9 @@ namespace jumpsim {
 
 namespace {
 // The crouch's ankle holds x_G where the lean put it, as the flat foot's ankle after the heel
-// strike does (ẍ_G = −2 a ẋ_G − a² x_G): at the same rate, 3 1/s (docs/feet.md).
-constexpr double kLeanRate = 3.0;
-// Its hip holds the trunk at the lean's tilt, with feet_runner.hpp's trunk gains after the heel
-// strike: Γc = kp α3 + kv α̇3 (N·m/rad, N·m·s/rad).
-constexpr double kTrunkKp = 1000.0, kTrunkKv = 200.0;
+// strike does (ẍ_G = −2 a ẋ_G − a² x_G): at the same rate (docs/feet.md); its hip holds the trunk
+// with the same gains (trunk_pd, feet_phases.hpp).
+constexpr double kLeanRate = kAnkleComRate;
 // After touchdown x_G is captured at that rate too, as a force ratio limited to 0.2 (the vertical
 // jump's capture at 10 1/s over the ankle asked for R_x/R_y above 1 there).
 constexpr double kLandingRatio = 0.2;
@@ -60,7 +58,7 @@ void forward_law(const FeetModel& m, const ForwardControl& f, FeetPhase p, const
     in.ankle = AnkleMode::com_x;
     in.ankle_target = -(2 * kLeanRate * G.dx + kLeanRate * kLeanRate * G.x);
     in.hip = HipMode::given;
-    in.Gamma_c = kTrunkKp * q[kAlpha3] + kTrunkKv * qd[kAlpha3] + hip_spring;
+    in.Gamma_c = trunk_pd(q[kAlpha3], qd[kAlpha3]) + hip_spring;
     return;
   }
   in.hip = HipMode::momentum;
