@@ -123,7 +123,7 @@ endif()
 # (src/python/CMakeLists.txt; PYTHONPATH=P/share/jumpsim/python). The component python puts the
 # package in the site folder instead (scripts/setup.sh).
 install(TARGETS jumpsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT jumpsim)
-install(PROGRAMS scripts/plot_run.py scripts/plot_sweep.py
+install(PROGRAMS scripts/plot_run.py scripts/plot_sweep.py scripts/plot_forward_sweep.py
         DESTINATION ${CMAKE_INSTALL_DATADIR}/jumpsim/scripts COMPONENT jumpsim)
 install(FILES scripts/jumpsim_plotlib.py DESTINATION ${CMAKE_INSTALL_DATADIR}/jumpsim/scripts
         COMPONENT jumpsim)

@@ -3,6 +3,7 @@
 #   build/jumpsim run configs/paper.yaml --out TMP/paper --quiet
 #   scripts/plot_run.py TMP/paper --out docs/figures --format png   (+ jump.gif, jump.html)
 #   scripts/plot_sweep.py data/fig1{1,2,3}_*.csv                    (Figs. 11-13, docs/validation.md)
+#   scripts/plot_forward_sweep.py data/forward_fig11_*.csv          (the forward jump's Fig. 11)
 # MANIFEST holds a fingerprint of the data the figures plot (not the images' bytes: matplotlib's
 # PNG bytes differ between versions), the sha256 of the plotting scripts and of data/*.csv, and
 # the sha256 of each image written; tests/scripts/test_docs.py re-runs the paper's jump and fails
@@ -35,7 +36,8 @@ manifest=docs/figures/MANIFEST
 {
   echo "# docs/figures/MANIFEST: written by scripts/make_docs_figures.sh, checked by tests/scripts/test_docs.py."
   echo "# column/event/summary: the data the figures of configs/paper.yaml plot (min, max and 32 bin means"
-  echo "# of each column); script/data: sha256 of the plotting scripts and of data/*.csv (Figs. 11-13);"
+  echo "# of each column); script/data: sha256 of the plotting scripts and of data/*.csv (Figs. 11-13,"
+  echo "# the forward jump's Fig. 11);"
   echo "# image: sha256 of each file in docs/figures. Regenerate with scripts/make_docs_figures.sh."
 } > "$tmp/MANIFEST"
 # Only the files this script makes are replaced; 100 dpi PNGs, a 25 fps real-time GIF (~0.1 MB).
@@ -48,6 +50,11 @@ for fig in fig11_energy_vs_thrust fig12_energy_vs_khip fig13_rise_vs_kknee; do
   echo "data data/$fig.csv $(sha256sum "data/$fig.csv" | cut -d' ' -f1)" >> "$tmp/MANIFEST"
 done
 echo "script scripts/plot_sweep.py $(sha256sum scripts/plot_sweep.py | cut -d' ' -f1)" >> "$tmp/MANIFEST"
+fwd=forward_fig11_distance_rise_vs_energy  # the forward jump's Fig. 11 (docs/forward.md)
+"$py" scripts/plot_forward_sweep.py "data/$fwd.csv" --out "$tmp/$fwd" --format png --quiet
+cp "$tmp/$fwd/$fwd.png" docs/figures/
+echo "data data/$fwd.csv $(sha256sum "data/$fwd.csv" | cut -d' ' -f1)" >> "$tmp/MANIFEST"
+echo "script scripts/plot_forward_sweep.py $(sha256sum scripts/plot_forward_sweep.py | cut -d' ' -f1)" >> "$tmp/MANIFEST"
 for f in docs/figures/*; do
   name=$(basename "$f")
   [ "$name" = MANIFEST ] && continue

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates data/: the sweeps behind the paper's Figs. 11-13, the optimum hip spring per knee
-# spring (Fig. 12), the Section 4 spring design (solve) and the 300/600 N·m cases.
+# spring (Fig. 12), the Section 4 spring design (solve), the 300/600 N·m cases and the forward
+# jump's Fig. 11 (docs/forward.md).
 # usage: scripts/reproduce_figures.sh [OUTDIR=data]   (JUMPSIM=path/to/jumpsim, THREADS=N)
 set -euo pipefail
 
@@ -19,12 +20,13 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 py=/usr/bin/python3
 
-sweep() {  # sweep NAME ARGS...
-  local name=$1; shift
-  "$bin" sweep "$paper" --quiet --threads "$threads" --out "$work/$name" "$@"
+sweep_of() {  # sweep_of CONFIG NAME ARGS...
+  local config=$1 name=$2; shift 2
+  "$bin" sweep "$config" --quiet --threads "$threads" --out "$work/$name" "$@"
   cp "$work/$name/results.csv" "$out/$name.csv"
   echo "wrote $out/$name.csv" >&2
 }
+sweep() { sweep_of "$paper" "$@"; }  # sweep NAME ARGS...
 
 # Fig. 11: W vs thrust torque, no springs.
 sweep fig11_energy_vs_thrust --grid control.thrust_torque=200:1600:100
@@ -34,6 +36,9 @@ sweep fig12_energy_vs_khip --grid springs.k_knee=0,25,50,75,100 --grid springs.k
 sweep fig13_rise_vs_kknee --grid springs.k_hip=61 --grid springs.k_knee=0:100:5
 # The paper's two cases without springs.
 sweep paper_cases --grid control.thrust_torque=300,600
+# The forward jump's Fig. 11 (docs/forward.md): distance and rise vs W, Γbp x acceleration.
+sweep_of "$root/configs/forward.yaml" forward_fig11_distance_rise_vs_energy \
+  --grid control.thrust_torque=150:600:50 --grid control.forward.acceleration=0.5:2.5:0.5
 
 # Fig. 12 optimum: the hip spring that minimises W for each knee spring (Brent on [0, 150]).
 echo "k_knee,k_hip_opt,W_opt_J,W_khip0_J,saving_pct" > "$work/opt.csv"

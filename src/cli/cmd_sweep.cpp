@@ -142,7 +142,7 @@ Sweep prepare(const SweepOptions& o) {
   s.json = s.dir / sweep_json_name(s.shard);
   std::vector<std::string> keys;
   for (const GridAxis& a : g.axes) keys.push_back(a.key);
-  s.header = results_header(keys, s.shard.has_value());
+  s.header = results_header(keys, s.shard.has_value(), s.setup.columns);
   s.info.config = o.config;
   s.info.sets = o.sets;
   const WrittenKeys shown =

@@ -76,6 +76,18 @@ const std::vector<Metric>& forward_metrics() {
   return m;
 }
 
+const MetricColumns& metric_columns(bool forward) {
+  static const auto columns = [](bool with_forward) {
+    MetricColumns c;
+    for (const Metric& m : metrics()) c.push_back(&m);
+    if (with_forward)
+      for (const Metric& m : forward_metrics()) c.push_back(&m);
+    return c;
+  };
+  static const MetricColumns vertical = columns(false), forward_jumps = columns(true);
+  return forward ? forward_jumps : vertical;
+}
+
 const Metric* find_metric(std::string_view name) {
   for (const auto* list : {&metrics(), &forward_metrics()})
     for (const Metric& m : *list)

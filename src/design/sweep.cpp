@@ -185,7 +185,7 @@ std::size_t CrouchCache::hits() const {
   return hits_;
 }
 
-PointOutcome outcome_of(const Result& r) {
+PointOutcome outcome_of(const Result& r, const MetricColumns& columns) {
   PointOutcome o;
   o.status = std::string(status_name(r.status));
   o.message = r.message;
@@ -193,16 +193,16 @@ PointOutcome outcome_of(const Result& r) {
     if (!o.message.empty()) o.message += "; ";
     o.message += "warning: " + w;
   }
-  o.metrics.reserve(metrics().size());
-  for (const Metric& m : metrics()) o.metrics.push_back(m.get(r));
+  o.metrics.reserve(columns.size());
+  for (const Metric* m : columns) o.metrics.push_back(m->get(r));
   return o;
 }
 
-PointOutcome failed_outcome(std::string status, std::string message) {
+PointOutcome failed_outcome(std::string status, std::string message, std::size_t columns) {
   PointOutcome o;
   o.status = std::move(status);
   o.message = std::move(message);
-  o.metrics.assign(metrics().size(), NAN);
+  o.metrics.assign(columns, NAN);
   return o;
 }
 

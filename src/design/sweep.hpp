@@ -13,6 +13,7 @@
 #include <string_view>
 #include <vector>
 
+#include "metrics.hpp"
 #include "simulation.hpp"
 
 namespace jumpsim {
@@ -77,15 +78,18 @@ class CrouchCache {
   std::size_t hits_ = 0;
 };
 
-// What a sweep keeps of one run: the status, the reason, and metrics() in their table order.
+// What a sweep keeps of one run: the status, the reason, and the sweep's metric columns in their
+// order (metric_columns: metrics(), then the forward jump's for a sweep of forward jumps).
 struct PointOutcome {
   std::string status;   // status_name(), or "invalid_config" / "error" for points that never ran
   std::string message;  // the failure reason, then any warnings ("; "-separated); "" when clean
   std::vector<double> metrics;
 };
-PointOutcome outcome_of(const Result& r);
-// An outcome for a point that could not be simulated (every metric NaN).
-PointOutcome failed_outcome(std::string status, std::string message);
+// Each of `columns` read from r: NaN where the run did not reach it (a `slip` keeps those it did).
+PointOutcome outcome_of(const Result& r, const MetricColumns& columns = metric_columns(false));
+// An outcome for a point that could not be simulated (each of `columns` metrics NaN).
+PointOutcome failed_outcome(std::string status, std::string message,
+                            std::size_t columns = metrics().size());
 
 struct SweepProgress {
   std::size_t done = 0, total = 0;

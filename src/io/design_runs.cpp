@@ -100,6 +100,7 @@ SweepSetup config_sweep(const Params& base, Grid grid,
   s.check = [](const Params& p, std::size_t index) {
     validate(p, fmt::format("grid point {}", index));
   };
+  s.columns = sweep_columns(s);
   return s;
 }
 

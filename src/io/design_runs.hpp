@@ -43,7 +43,8 @@ KeyVar config_key_var(const std::string& path, const StopHook& stop = {});
 // The sweep of `grid` over `base` with the config's setters and checks: every key checked by
 // require_numeric_key and every value of every axis by set_number against `base` (range, integer
 // keys), ConfigError naming origin(axis index); then each point's axes are set by set_number
-// ("--grid") and its checks across keys are validate's ("grid point N").
+// ("--grid") and its checks across keys are validate's ("grid point N"); its columns are
+// sweep_columns' (the forward jump's metrics too for a sweep of forward jumps).
 SweepSetup config_sweep(const Params& base, Grid grid,
                         const std::function<std::string(std::size_t)>& origin);
 

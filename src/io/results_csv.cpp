@@ -31,16 +31,17 @@ std::string csv_field(std::string_view t) {
 
 std::string csv_number(double v) { return std::isnan(v) ? std::string() : number_text(v); }
 
-std::string results_header(const std::vector<std::string>& axis_keys, bool with_index) {
+std::string results_header(const std::vector<std::string>& axis_keys, bool with_index,
+                           const MetricColumns& columns) {
   std::string h = with_index ? "index," : "";
   for (const std::string& k : axis_keys) {
     h += csv_field(k);
     h += ',';
   }
   h += "status";
-  for (const Metric& m : metrics()) {
+  for (const Metric* m : columns) {
     h += ',';
-    h += m.name;
+    h += m->name;
   }
   h += ",message\n";
   return h;

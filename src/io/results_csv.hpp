@@ -1,5 +1,6 @@
 // results.csv of a sweep: one row per grid point, in grid order. Header: the axis key paths, then
-// `status`, the metrics() columns, `message`. Shards (`--shard K/N`) write
+// `status`, the sweep's metric columns (metric_columns: metrics(), then the forward jump's for a
+// sweep of forward jumps), `message`. Shards (`--shard K/N`) write
 // results.shard-K-of-N.csv with a leading `index` column (the grid index); merging them gives a
 // results.csv byte-identical to an unsharded sweep. Numbers are number_text (shortest round-trip),
 // NaN is an empty field, the message is quoted as RFC 4180 asks when it needs to be.
@@ -19,6 +20,7 @@
 #include <vector>
 
 #include "atomic_file.hpp"
+#include "metrics.hpp"
 #include "sweep.hpp"
 
 namespace jumpsim {
@@ -28,7 +30,8 @@ std::string csv_field(std::string_view text);
 // number_text(v); "" for NaN.
 std::string csv_number(double v);
 
-std::string results_header(const std::vector<std::string>& axis_keys, bool with_index);
+std::string results_header(const std::vector<std::string>& axis_keys, bool with_index,
+                           const MetricColumns& columns = metric_columns(false));
 // One row, newline included. `index` is written first when given (shard files).
 std::string results_row(const std::vector<double>& axis_values, const PointOutcome& outcome,
                         std::optional<std::size_t> index = std::nullopt);

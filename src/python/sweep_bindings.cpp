@@ -84,10 +84,11 @@ py::tuple sweep(const py::object& cfg, const std::vector<std::pair<std::string, 
   std::vector<std::string> keys;
   for (const GridAxis& a : grid.axes) keys.push_back(a.key);
   std::vector<std::string> columns;
-  for (const std::string& c : split_csv_header(results_header(keys, false))) columns.push_back(c);
+  for (const std::string& c : split_csv_header(results_header(keys, false, setup.columns)))
+    columns.push_back(c);
 
   const std::size_t total = grid.size();
-  const std::size_t width = grid.axes.size() + metrics().size();
+  const std::size_t width = grid.axes.size() + setup.columns.size();
   py::array_t<double> values({total, width});
   double* out = values.mutable_data();
   std::vector<std::string> statuses(total), messages(total);

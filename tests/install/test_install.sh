@@ -13,6 +13,7 @@ fail() { echo "test_install: $*" >&2; exit 1; }
 "$cmake" --install "$build" --prefix "$prefix" --component jumpsim >/dev/null
 share=$prefix/share/jumpsim
 for f in bin/jumpsim share/jumpsim/scripts/plot_run.py share/jumpsim/scripts/plot_sweep.py \
+         share/jumpsim/scripts/plot_forward_sweep.py share/jumpsim/scripts/jumpsim_plot/forward_sweep.py \
          share/jumpsim/scripts/jumpsim_plotlib.py share/jumpsim/scripts/jumpsim_plot/__init__.py \
          share/jumpsim/scripts/jumpsim_plot/stick.py share/jumpsim/configs/paper.yaml \
          share/jumpsim/configs/springs.yaml share/jumpsim/python/jumpsim/__init__.py \

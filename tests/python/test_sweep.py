@@ -53,6 +53,33 @@ def test_sweep_spec_strings_and_pandas(jumpsim, tmp_path):
     assert same_numbers(df["max_com_rise_m"], table["max_com_rise_m"])
 
 
+def test_a_forward_sweep_has_the_forward_columns_as_results_csv(jumpsim, tmp_path):
+    # configs/forward.yaml over a = 0 (the jump with feet), 1.5 and 2.5 (the centre of pressure
+    # leaves the sole), lowered friction: the a = 1.5 points slip after their touchdown (the
+    # landing's ratio 0.2 > 0.16), the a = 1 points stay below it (0.158)
+    grid = ["--grid", "control.thrust_torque=250,300", "--grid",
+            "control.forward.acceleration=0,1,1.5,2.5", "--set", "landing.friction=0.16"]
+    cli("sweep", config_path("forward"), *grid, "--out", str(tmp_path), "--quiet", "-j", "2")
+    cfg = jumpsim.Config.from_yaml(config_path("forward"), overrides=["landing.friction=0.16"])
+    table = jumpsim.sweep(cfg, {"control.thrust_torque": [250, 300],
+                                "control.forward.acceleration": [0, 1, 1.5, 2.5]}, threads=2)
+    assert_equals_results_csv(table, tmp_path / "results.csv")
+    names = list(table.dtype.names)
+    forward = ["distance_m", "takeoff_com_velocity_x_mps", "takeoff_angle_rad",
+               "peak_friction_ratio"]
+    assert names[-5:] == forward + ["message"]
+    a = table["control.forward.acceleration"]
+    assert np.isnan(table["distance_m"][a == 0]).all()
+    assert (table["status"][a == 1] == "ok").all() and (table["distance_m"][a == 1] > 0).all()
+    slip = table[table["status"] == "slip"]
+    assert len(slip) == 2 and (slip["control.forward.acceleration"] == 1.5).all()
+    assert (slip["peak_friction_ratio"] > 0.16).all() and (slip["distance_m"] > 0).all()
+    assert (table["status"][a == 2.5] == "cop_outside_foot").all()
+    # a sweep of vertical jumps: the columns it always had
+    paper = jumpsim.sweep(jumpsim.Config.paper(), {"control.thrust_torque": [300]}, threads=1)
+    assert "distance_m" not in paper.dtype.names
+
+
 def test_sweep_rows_do_not_depend_on_threads(jumpsim):
     cfg = jumpsim.Config.paper()
     grid = {"control.thrust_torque": np.linspace(250, 350, 9), "springs.k_hip": [0, 30]}

@@ -1,5 +1,5 @@
-# CTest registrations of the Python script tests (tests/scripts/): plots, docs, doc_claims, player,
-# figure_text.
+# CTest registrations of the Python script tests (tests/scripts/): plots, plot_forward_sweep, docs,
+# doc_claims, player, figure_text.
 add_test(NAME plots COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/test_plots.py)
 set_tests_properties(plots PROPERTIES
   ENVIRONMENT "JUMPSIM_BIN=$<TARGET_FILE:jumpsim>"
@@ -27,6 +27,15 @@ set_tests_properties(player PROPERTIES
 # What the figures say: event legends, units in titles, the slice of a sweep's grid (issue 27).
 add_test(NAME figure_text COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/test_figure_text.py)
 set_tests_properties(figure_text PROPERTIES
+  ENVIRONMENT "JUMPSIM_BIN=$<TARGET_FILE:jumpsim>"
+  LABELS plots
+  SKIP_RETURN_CODE 77
+  TIMEOUT 300)
+# The forward jump's Fig. 11 (scripts/plot_forward_sweep.py) from a real small sweep of
+# configs/forward.yaml.
+add_test(NAME plot_forward_sweep
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/test_plot_forward_sweep.py)
+set_tests_properties(plot_forward_sweep PROPERTIES
   ENVIRONMENT "JUMPSIM_BIN=$<TARGET_FILE:jumpsim>"
   LABELS plots
   SKIP_RETURN_CODE 77

@@ -195,7 +195,9 @@ def sweep(config: Config, grid: Mapping[str, GridSpec], threads: int = 0,
         as_pandas: return a pandas DataFrame instead of a numpy structured array.
 
     Returns:
-        results.csv's columns: the axis keys, ``status``, the metrics (NaN where undefined),
+        results.csv's columns: the axis keys, ``status``, the metrics (NaN where undefined; in a
+        sweep of forward jumps, one whose base or an axis has control.forward.acceleration != 0,
+        also distance_m, takeoff_com_velocity_x_mps, takeoff_angle_rad, peak_friction_ratio),
         ``message``. The GIL is released while the runs go; Ctrl-C stops the pool and raises
         KeyboardInterrupt, whose ``partial`` attribute holds the rows finished so far (the
         first ones in grid order, of the same type as the return value).
