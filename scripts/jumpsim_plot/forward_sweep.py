@@ -14,11 +14,10 @@ from jumpsim_plotlib import InputError, plt, read_csv_table
 from jumpsim_plot import style
 
 NAME = "forward_fig11_distance_rise_vs_energy"
-FIGSIZE = (6.4, 6.4)
+FIGSIZE = style.FORWARD_SWEEP_FIGSIZE
 THRUST, ACCEL = "control.thrust_torque", "control.forward.acceleration"
 ENERGY, DISTANCE, RISE = "energy_total_J", "distance_m", "max_com_rise_m"
 REQUIRED = ["status", ENERGY, DISTANCE, RISE]
-SLIP_MARKER = dict(marker="x", markersize=7, color="tab:red", linestyle="none", zorder=5)
 SHORT = {THRUST: r"$\Gamma_b^p$", ACCEL: "a"}
 UNITS = {THRUST: "N·m", ACCEL: "m/s²"}
 
@@ -101,7 +100,7 @@ def draw(table, axes, path):
     for ax, col in ((ax_d, DISTANCE), (ax_r, RISE)):
         m = slip & np.isfinite(table[col])
         if m.any():
-            ax.plot(energy[m], table[col][m], label="slip", **SLIP_MARKER)
+            ax.plot(energy[m], table[col][m], label="slip", **style.SLIP_MARKER)
     ax_d.set_ylabel("distance (toes), m")
     ax_r.set_ylabel("max CoM rise, m")
     ax_r.set_xlabel("W, J")

@@ -23,6 +23,7 @@ RUN_FIGSIZES = {
     "energy_balance": (6.4, 4.0),
 }
 SWEEP_FIGSIZE = (6.4, 4.4)
+FORWARD_SWEEP_FIGSIZE = (6.4, 6.4)  # the forward jump's Fig. 11: distance above, rise below
 TITLE_FONTSIZE = 10
 SWEEP_TITLE_FONTSIZE = 9
 
@@ -58,6 +59,8 @@ def event_label(name):
 SWEEP_LINE_STYLES = ["o-", "s-", "^-", "v-", "D-", "x-", "+-", "<-", ">-"]
 PAPER_MARKER = dict(marker="*", markersize=11, color="tab:red", linestyle="none", zorder=5)
 PAPER_LINE = dict(color="tab:red", linestyle=":", linewidth=1.2)
+# The rows of a sweep of forward jumps that ended `slip`, over its curves.
+SLIP_MARKER = dict(marker="x", markersize=7, color="tab:red", linestyle="none", zorder=5)
 
 
 def paper_style():
