@@ -8,16 +8,18 @@ namespace jumpsim {
 
 bool sweeps_forward_jumps(const SweepSetup& setup) {
   if (forward_jump(setup.base.control.forward)) return true;
-  for (std::size_t a = 0; a < setup.axes.size() && a < setup.grid.axes.size(); ++a)
+  for (std::size_t a = 0; a < setup.axes.size() && a < setup.grid.axes.size(); ++a) {
+    Params p = setup.base;  // an axis sets one key: each value overwrites the last one's
     for (double v : setup.grid.axes[a].values) {
-      Params p = setup.base;
       try {
         setup.axes[a].set(p, v);
       } catch (const std::exception&) {
-        continue;  // that point is invalid_config whatever its columns
+        p = setup.base;  // that point is invalid_config whatever its columns
+        continue;
       }
       if (forward_jump(p.control.forward)) return true;
     }
+  }
   return false;
 }
 
