@@ -49,10 +49,11 @@ double grid_memory_bytes(const Grid& grid) {
   return values * kPerValue;
 }
 
-double results_row_bytes(const Grid& grid, bool sharded, std::size_t total) {
+double results_row_bytes(const Grid& grid, bool sharded, std::size_t total,
+                         std::size_t metric_columns) {
   // The metrics at 17 characters with their comma on average (most take about 19, a rigid run's
   // landing peak and time to peak none), "ok", '\n'
-  double row = static_cast<double>(metrics().size()) * 17 + 4;
+  double row = static_cast<double>(metric_columns) * 17 + 4;
   if (sharded) row += static_cast<double>(std::to_string(total).size()) + 1;
   for (const GridAxis& a : grid.axes) {
     double chars = 0;

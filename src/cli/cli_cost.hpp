@@ -21,9 +21,10 @@ std::optional<double> available_memory_bytes();
 // The memory a sweep's axes take before any point runs (each value as a double twice and its
 // JSON copies in sweep.json and the checkpoint), from the value counts alone.
 double grid_memory_bytes(const Grid& grid);
-// One results row, estimated from the text of the axis values (number_text), the metric count and
-// an index column when `sharded` over `total` points.
-double results_row_bytes(const Grid& grid, bool sharded, std::size_t total);
+// One results row, estimated from the text of the axis values (number_text), the number of metric
+// columns (sweep_columns) and an index column when `sharded` over `total` points.
+double results_row_bytes(const Grid& grid, bool sharded, std::size_t total,
+                         std::size_t metric_columns);
 // timeseries.csv of a run: (sample_rate · t_end + 1) rows of `columns` numbers.
 double timeseries_bytes(double sample_rate, double t_end, std::size_t columns);
 

@@ -329,7 +329,8 @@ int run_sweep(const SweepOptions& o, Sweep& s, const std::optional<Checkpoint>& 
   }
   const std::size_t first = out ? out->rows() : 0;  // jobs already done
   const std::size_t left = s.jobs - first;
-  const double row_bytes = results_row_bytes(s.setup.grid, s.shard.has_value(), s.total);
+  const double row_bytes =
+      results_row_bytes(s.setup.grid, s.shard.has_value(), s.total, s.setup.columns.size());
   const double results_bytes =
       static_cast<double>(s.header.size()) + static_cast<double>(left) * row_bytes;
   check_disk(o, s, row_bytes, results_bytes);

@@ -296,9 +296,11 @@ py::object events_array(const PyResult& r) {
   return np.attr("array")(items, np.attr("dtype")(fields));
 }
 
-py::dict metrics_dict(const Result& r) {
+// results.csv's metric columns for this run: a forward jump's has the forward metrics too.
+py::dict metrics_dict(const PyResult& r) {
   py::dict d;
-  for (const Metric& m : metrics()) d[py::str(m.name)] = m.get(r);
+  for (const Metric* m : metric_columns(forward_jump(r.params.control.forward)))
+    d[py::str(m->name)] = m->get(r.result);
   return d;
 }
 
@@ -322,7 +324,7 @@ void bind_result(py::module_& m) {
           [](const PyResult& r) { return json_loads(summary_json_text(r.result, r.params)); })
       .def("summary_json", [](const PyResult& r) { return summary_json_text(r.result, r.params); })
       .def("events_csv", [](const PyResult& r) { return events_csv(r.result.events); })
-      .def_property_readonly("metrics", [](const PyResult& r) { return metrics_dict(r.result); })
+      .def_property_readonly("metrics", &metrics_dict)
       .def_property_readonly("events", &events_array)
       .def_property_readonly("timeseries", &timeseries_array)
       .def_property_readonly("has_timeseries", [](const PyResult& r) { return bool(r.rows); })

@@ -5,6 +5,7 @@
 
 #include "cli_cost.hpp"
 #include "config.hpp"
+#include "metrics.hpp"
 #include "sweep.hpp"
 
 namespace jumpsim {
@@ -51,15 +52,19 @@ TEST(CliCost, ResultsOverTheFreeDiskAreRefusedNamingTheSize) {
   Grid two_axes, one_axis;
   two_axes.axes = {GridAxis{"a", {250, 300}}, GridAxis{"b", {0, 61}}};
   one_axis.axes = {GridAxis{"a", {250, 300}}};
-  const double row = results_row_bytes(two_axes, false, 4);
+  const std::size_t paper = metric_columns(false).size(), forward = metric_columns(true).size();
+  const double row = results_row_bytes(two_axes, false, 4, paper);
   EXPECT_GT(row, 200);  // 16 metrics, two axes, status, message
   EXPECT_LT(row, 400);
-  EXPECT_GT(results_row_bytes(one_axis, true, 200000000),
-            results_row_bytes(one_axis, false, 200000000) + 9);
+  // A sweep of forward jumps has four columns more (sweep_columns), about 17 characters each.
+  EXPECT_EQ(results_row_bytes(two_axes, false, 4, forward), row + 17.0 * (forward - paper));
+  EXPECT_GT(results_row_bytes(one_axis, true, 200000000, paper),
+            results_row_bytes(one_axis, false, 200000000, paper) + 9);
   // Longer values, a longer row: their text is what the row holds.
   Grid long_values;
   long_values.axes = {GridAxis{"a", {250.125, 300.0625}}, GridAxis{"b", {0.015625, 61.5}}};
-  EXPECT_EQ(results_row_bytes(long_values, false, 4), row + 9);  // 4.5 more characters an axis
+  EXPECT_EQ(results_row_bytes(long_values, false, 4, paper),
+            row + 9);  // 4.5 more characters an axis
   const std::string m = refusal(
       [&] { refuse_results_disk("results.csv", 6e10, 200000000, 300, 1e9, "out/big", false); });
   EXPECT_NE(m.find("out/big"), std::string::npos) << m;

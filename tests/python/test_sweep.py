@@ -75,6 +75,14 @@ def test_a_forward_sweep_has_the_forward_columns_as_results_csv(jumpsim, tmp_pat
     assert len(slip) == 2 and (slip["control.forward.acceleration"] == 1.5).all()
     assert (slip["peak_friction_ratio"] > 0.16).all() and (slip["distance_m"] > 0).all()
     assert (table["status"][a == 2.5] == "cop_outside_foot").all()
+    # a single forward run's metrics are its row's columns, the forward ones included
+    r = jumpsim.run(cfg.with_values({"control.thrust_torque": 300,
+                                     "control.forward.acceleration": 1}), timeseries=False)
+    assert list(r.metrics) == names[names.index("status") + 1:-1]
+    row = table[(table["control.thrust_torque"] == 300) & (a == 1)][0]
+    for name, value in r.metrics.items():
+        assert same_numbers([row[name]], [value]), name
+    assert list(jumpsim.run(jumpsim.Config.paper(), timeseries=False).metrics)[-1] != "distance_m"
     # a sweep of vertical jumps: the columns it always had
     paper = jumpsim.sweep(jumpsim.Config.paper(), {"control.thrust_torque": [300]}, threads=1)
     assert "distance_m" not in paper.dtype.names
