@@ -78,6 +78,22 @@ json feet_json(const FeetSummary& f) {
           {"cop_max_m", num(f.cop_max)}};
 }
 
+// The compliant landing's fields of the feet section (landing.contact = compliant only: a rigid
+// landing's section keeps its bytes): the two force peaks, in N, body weights and s after
+// touchdown, the penetrations and the ground's energy.
+void feet_compliant_json(const FeetCompliantSummary& c, json& j) {
+  j["landing_first_peak_N"] = num(c.peak_first);
+  j["landing_first_peak_bw"] = num(c.peak_first / c.body_weight);
+  j["landing_first_peak_after_touchdown_s"] = num(c.peak_first_t);
+  j["landing_second_peak_N"] = num(c.peak_second);
+  j["landing_second_peak_bw"] = num(c.peak_second / c.body_weight);
+  j["landing_second_peak_after_touchdown_s"] = num(c.peak_second_t);
+  j["max_penetration_toe_m"] = num(c.max_penetration_toe);
+  j["max_penetration_heel_m"] = num(c.max_penetration_heel);
+  j["ground_work_J"] = num(c.ground_work);
+  j["ground_dissipation_J"] = num(c.ground_dissipation);
+}
+
 // The landing section (docs/landing.md): the ground's energy and the kinetic-energy change in
 // every model, the compliant ground's force (null for a rigid Dirac), the finite force's pulse
 // after contact, the CoM drop, and the rigid map (16) and its energy (26) at the contact state.
@@ -155,6 +171,7 @@ json summary_json(const Result& r, const Params& p) {
                  {"power_balance_max_rel_residual", num(s.power_balance_max_rel_residual)}};
   j["cost"] = {{"steps", s.steps}, {"rhs_evals", s.rhs_evals}};
   if (r.feet) j["feet"] = feet_json(*r.feet);  // runs with feet only (docs/feet.md)
+  if (r.feet && r.feet->compliant) feet_compliant_json(*r.feet->compliant, j["feet"]);
   j["config"] = config_json(p);
   return j;
 }

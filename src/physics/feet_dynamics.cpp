@@ -45,6 +45,12 @@ ContactRows contact_rows(const FeetModel& m, const FeetTrig& tr, const Vec6& qd,
     case FootContact::flat:
       add(0, 0), add(0, 1), add(1, 1);
       break;
+    case FootContact::toe_x:
+      add(0, 0);
+      break;
+    case FootContact::heel_x:
+      add(1, 0);
+      break;
   }
   return r;
 }
@@ -266,9 +272,15 @@ FeetAccel feet_dynamics(const FeetModel& m, const Vec6& q, const Vec6& qd, const
   Vec6 b = B.col(1) * in.Gamma_b - h;
   if (!ankle_solved) b += B.col(0) * in.Gamma_a;
   if (!hip_solved) b += B.col(2) * in.Gamma_c;
+  const bool forced = in.F_toe != Vec2::Zero() || in.F_heel != Vec2::Zero();
+  if (forced)
+    b += sole_jacobian(m, tr, toe_s(m)).transpose() * in.F_toe +
+         sole_jacobian(m, tr, heel_s(m)).transpose() * in.F_heel;
   VecM rhs = VecM::Zero();
   int k = 0;
   for (int i = 0; i < c.n; ++i) rhs[k++] = -c.jdqd[i];
+  if (in.contact == FootContact::toe_x || in.contact == FootContact::heel_x)
+    rhs[0] += in.slip_target;
   if (hip_solved) rhs[k++] = in.hip_target - hip_jdqd;
   if (ankle_solved) rhs[k++] = in.ankle_target - ankle_jdqd;
   FeetAccel out;
@@ -279,6 +291,7 @@ FeetAccel feet_dynamics(const FeetModel& m, const Vec6& q, const Vec6& qd, const
   out.Gamma_c = hip_solved ? mu[k++] : in.Gamma_c;
   out.Gamma_a = ankle_solved ? mu[k++] : in.Gamma_a;
   scatter_forces(c, mu, out.R_toe, out.R_heel);
+  if (forced) out.R_toe += in.F_toe, out.R_heel += in.F_heel;
   return out;
 }
 

@@ -24,7 +24,9 @@
 
 namespace jumpsim {
 
-enum class FootContact { none, toe, heel, flat };
+// toe_x, heel_x: that point's x alone (the compliant ground's no-slip, landing.contact =
+// compliant; its vertical forces are FeetInput's known F_toe, F_heel).
+enum class FootContact { none, toe, heel, flat, toe_x, heel_x };
 enum class HipMode { com_x, ankle_x, momentum, given };
 // The ankle: Γa given, locked (φ̈a = ankle_target), or com_x (ẍ_G = ankle_target: the flat foot's
 // ankle strategy, the centre of pressure anywhere on the sole; then the hip is HipMode::given).
@@ -45,6 +47,10 @@ struct FeetInput {
   AnkleMode ankle = AnkleMode::given;
   double ankle_target = 0.0;  // φ̈a of a locked ankle (rad/s²) or ẍ_G (com_x, m/s²)
   double ankle_ratio = 0.0;   // r of AnkleMode::force_ratio
+  // Known ground forces on the foot at the toe and the heel, N (the compliant ground's):
+  // generalized forces J_pᵀ F_p, added to FeetAccel's R_toe and R_heel.
+  Vec2 F_toe = Vec2::Zero(), F_heel = Vec2::Zero();
+  double slip_target = 0.0;  // toe_x, heel_x: that point's ẍ, m/s² (a stabilised no-slip)
 };
 
 struct FeetAccel {

@@ -27,6 +27,7 @@ add_library(jumpsim_sim
   simulate.cpp
   feet_jump.cpp
   feet_transitions.cpp
+  feet_compliant.cpp
   feet_stepper.cpp
   forward_friction.cpp
   forward_law.cpp

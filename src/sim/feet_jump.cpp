@@ -18,6 +18,12 @@ namespace jumpsim {
 
 namespace feet_detail {
 
+FootContact FeetJump::contact() const {
+  if (phase_ == FeetPhase::foot_roll) return roll_;
+  if (on_compliant()) return roll_ == FootContact::toe ? FootContact::toe_x : FootContact::heel_x;
+  return row().contact;
+}
+
 Eval FeetJump::eval(const X& x) const {
   ++evals_;
   const Vec6 q = q_of(x), qd = qd_of(x);
@@ -37,6 +43,14 @@ Eval FeetJump::eval(const X& x) const {
   in.contact = contact();
   in.Gamma_b = e.Gb_act + e.Gb_s;
   in.Gamma_a = ankle_torque(c.ankle, r.ankle, q[kBeta], qd[kBeta], beta_takeoff_);
+  if (on_compliant()) {  // the Hunt–Crossley force of each sole point (feet_compliant.hpp)
+    const SoleContact sc = sole_contact(m_, ground_, q, qd);
+    in.F_toe = Vec2(0.0, sc.toe.F);
+    in.F_heel = Vec2(0.0, sc.heel.F);
+    const double s = roll_ == FootContact::toe ? toe_s(m_) : heel_s(m_);
+    in.slip_target =
+        slip_target(sole_point(m_, q, s).x(), (sole_jacobian(m_, q, s) * qd).x(), x_contact_);
+  }
   const CentreOfMass G = centre_of_mass(m_, q, qd);
   in.hip = r.hip;
   if (r.hip == HipMode::ankle_x) {
@@ -48,6 +62,11 @@ Eval FeetJump::eval(const X& x) const {
     in.hip_target = -(2 * kComRate * G.dx + kComRate * kComRate * (G.x - x_ref_));
   }
   e.Gc_s = hip_spring_torque(p_.springs, feet_hip_angle(q));
+  if (r.ankle == AnkleLaw::holds_com_law) {
+    in.Gamma_a = compliant_ankle_torque(m_.M, m_.g, kAnkleComRate, G.x, G.dx, G.y, q[kAnkleX],
+                                        q[kAnkleY], x_ref_);
+    in.Gamma_c = trunk_pd(q[kAlpha3], qd[kAlpha3]) + e.Gc_s;
+  }
   if (r.ankle == AnkleLaw::holds_com) {
     in.ankle = AnkleMode::com_x;
     in.ankle_target = -(2 * kAnkleComRate * G.dx + kAnkleComRate * kAnkleComRate * (G.x - x_ref_));
@@ -70,13 +89,7 @@ void FeetJump::rhs(const X& x, X& dx) const {
 }
 
 double FeetJump::guard(FeetGuard g, const X& x, const Eval& e) const {
-  // On the heel, the roll's guards are the toe's.
-  if (phase_ == FeetPhase::foot_roll && roll_ == FootContact::heel) {
-    if (g == FeetGuard::heel_height)
-      g = FeetGuard::toe_height;
-    else if (g == FeetGuard::toe_unload)
-      g = FeetGuard::heel_unload;
-  }
+  g = mapped(g);
   const Vec6 q = q_of(x);
   switch (g) {
     case FeetGuard::thrust_switch:
@@ -86,13 +99,23 @@ double FeetJump::guard(FeetGuard g, const X& x, const Eval& e) const {
     case FeetGuard::toe_unload:
       return e.a.R_toe.y();
     case FeetGuard::heel_height:
-      return sole_point(m_, q, heel_s(m_)).y();
+      return sole_point(m_, q, heel_s(m_)).y() - (on_compliant() ? kReturnSlack : 0.0);
     case FeetGuard::toe_height:
-      return sole_point(m_, q, toe_s(m_)).y();
+      return sole_point(m_, q, toe_s(m_)).y() - (on_compliant() ? kReturnSlack : 0.0);
     case FeetGuard::apex:
       return centre_of_mass(m_, q, qd_of(x)).dy;
     case FeetGuard::touchdown:
       return std::min(sole_point(m_, q, heel_s(m_)).y(), sole_point(m_, q, toe_s(m_)).y());
+    case FeetGuard::toe_depth:
+      return -sole_point(m_, q, toe_s(m_)).y();
+    case FeetGuard::heel_depth:
+      return -sole_point(m_, q, heel_s(m_)).y();
+    case FeetGuard::toe_compression:
+    case FeetGuard::heel_compression: {
+      const SoleContact sc = sole_contact(m_, ground_, q, qd_of(x));
+      return g == FeetGuard::toe_compression ? compression_guard(sc.y_toe, sc.dy_toe)
+                                             : compression_guard(sc.y_heel, sc.dy_heel);
+    }
   }
   return 1.0;
 }
@@ -109,6 +132,7 @@ Sample FeetJump::sample(double t, const X& x, const Eval& e, FeetColumns* fc) co
   s.G = centre_of_mass(m_, q, qd);
   s.com_rise = s.G.y - yG0_;
   s.foot_rise = std::min(sole_point(m_, q, heel_s(m_)).y(), sole_point(m_, q, toe_s(m_)).y());
+  if (on_compliant()) s.penetration = std::max(0.0, -s.foot_rise);
   s.Gamma_bs = e.Gb_s, s.Gamma_cs = e.Gc_s;
   s.Gamma_b_act = e.Gb_act, s.Gamma_c_act = e.Gc_act;
   s.Gamma_b = e.Gb_act + e.Gb_s, s.Gamma_c = e.a.Gamma_c;
@@ -178,7 +202,7 @@ void FeetJump::observe(double t, const X& x, const Eval& e) {
     peak = std::isnan(peak) ? s.R_y : std::max(peak, s.R_y);
   }
   if (!touched_ && !support) S.max_foot_rise = std::max(S.max_foot_rise, s.foot_rise);
-  if (contact() == FootContact::flat) {
+  if (contact() == FootContact::flat || phase_ == FeetPhase::compliant_straighten) {
     const double cop = centre_of_pressure(m_, q_of(x), e.a) - q_of(x)[kAnkleX];
     f_.cop_min = std::isnan(f_.cop_min) ? cop : std::min(f_.cop_min, cop);
     f_.cop_max = std::isnan(f_.cop_max) ? cop : std::max(f_.cop_max, cop);
@@ -195,9 +219,14 @@ void FeetJump::observe(double t, const X& x, const Eval& e) {
            spring_energy(p_.springs, feet_knee_angle(qh), feet_hip_angle(qh));
   };
   const double h = 1e-6, dE = (E(h) - E(-h)) / (2 * h);
-  const double P = e.a.Gamma_a * ankle_rate(qd) + e.Gb_act * s.dphi_b + e.Gc_act * s.dphi_c;
+  double P = e.a.Gamma_a * ankle_rate(qd) + e.Gb_act * s.dphi_b + e.Gc_act * s.dphi_c;
   max_power_ = std::max(
       {max_power_, std::abs(e.a.Gamma_a * ankle_rate(qd)), std::abs(s.P_b), std::abs(s.P_c)});
+  if (on_compliant()) {  // the ground's power, R · v at each sole point
+    const double Pg = ground_power(q, qd, e.a);
+    P += Pg;
+    max_power_ = std::max(max_power_, std::abs(Pg));
+  }
   max_residual_ = std::max(max_residual_, std::abs(dE - P));
 }
 
@@ -277,7 +306,8 @@ void FeetJump::at_event(std::optional<FeetGuard> fired, double te) {
   observe(te, xe, eval(xe));
   if (f_.forward && slipped(te, xe, eval(xe))) return;
   if (!fired) {
-    if (phase_ == FeetPhase::straighten) return finish(te, xe);
+    if (phase_ == FeetPhase::straighten || phase_ == FeetPhase::compliant_straighten)
+      return finish(te, xe);
     fail(phase_ <= FeetPhase::crouch      ? Status::crouch_not_converged
          : phase_ <= FeetPhase::heel_rise ? Status::no_takeoff
                                           : Status::no_touchdown,
@@ -301,6 +331,10 @@ Result FeetJump::run() {
     f_.forward.emplace();
     const Vec6 q0 = forward_start(m_, p_.control.forward);
     for (int i = 0; i < 6; ++i) x[static_cast<std::size_t>(i)] = q0[i];
+  }
+  if (compliant_) {  // landing.contact = compliant (feet_compliant.cpp)
+    f_.compliant.emplace();
+    f_.compliant->body_weight = m_.M * m_.g;
   }
   yG0_ = centre_of_mass(m_, q_of(x), qd_of(x)).y;
   const SimOptions& o = p_.sim;
@@ -336,6 +370,7 @@ Result FeetJump::run() {
     const Eval e1 = eval(x1);
     double te = t1;
     const std::optional<FeetGuard> fired = locate(t0, t1, x1, e1, te);
+    if (on_compliant()) compliant_step(t0, te);
     if (!fired && t1 < o.t_end) {
       accept(t1, x1, e1);
       t = t1;

@@ -24,8 +24,12 @@ enum class FeetPhase {
                    // landing law, foot PD to flat, until the other end meets the ground
   straighten,      // flat feet after the heel strike, the landing law; the ankle holds x_G over
                    // the foot, the hip the trunk upright, to t_end
+  // landing.contact = compliant (feet_compliant.hpp): from the first contact on, the Hunt–Crossley
+  // force at each sole point, the foot free in y and β, the first point's x held (no slip).
+  compliant_roll,        // foot_roll's laws until the other end meets the ground (no impact)
+  compliant_straighten,  // straighten's laws on the compliant ground, to t_end
 };
-inline constexpr int kFeetPhaseCount = 7;
+inline constexpr int kFeetPhaseCount = 9;
 
 enum class AnkleLaw {
   passive,     // Γa = 0: the paper's pivot (the foot is at rest on the ground)
@@ -33,7 +37,10 @@ enum class AnkleLaw {
   hold_pd,     // the same PD to the foot angle of the take-off (the ascent: the toe leaves clean)
   flight_pd,   // Γa = kp (β − β^d) + kv β̇ to control.ankle.flight_foot_angle
   landing_pd,  // the same to β^d = 0 with the landing gains
-  holds_com    // solved (AnkleMode::com_x): x_G held over the flat foot, the hip given (a PD)
+  holds_com,   // solved (AnkleMode::com_x): x_G held over the flat foot, the hip given (a PD)
+  // The same aim as a law of the state (feet_compliant.hpp: compliant_ankle_torque), for the
+  // compliant ground, where the foot is free in y and β and a solved Γa would only spin it.
+  holds_com_law
 };
 
 // The guards, each firing where its value goes from > 0 to ≤ 0.
@@ -45,7 +52,13 @@ enum class FeetGuard {
   toe_height,     // the toe's y = 0
   apex,           // ẏ_G = 0
   touchdown,      // the lower sole point's y = 0
+  // The compliant ground's (feet_compliant.hpp), each a sole point's penetration δ = −y:
+  toe_depth,         // δ_toe = 0 rising: the toe leaves the ground
+  heel_depth,        // δ_heel = 0 rising
+  toe_compression,   // δ̇_toe = 0 with δ_toe > 0 (+1 out of the ground): a penetration's maximum
+  heel_compression,  // the same at the heel
 };
+inline constexpr int kMaxFeetGuards = 6;
 
 struct FeetPhaseRow {
   FeetPhase phase;
@@ -55,7 +68,7 @@ struct FeetPhaseRow {
   KneeLaw knee;
   AnkleLaw ankle;
   HipMode hip;  // what Γc is solved from (feet_jump.cpp sets the targets)
-  std::array<FeetGuard, 3> guards;
+  std::array<FeetGuard, kMaxFeetGuards> guards;
   int guard_count;
   int energy_group;  // index of Summary::W_by_phase
 };
@@ -79,6 +92,14 @@ inline constexpr std::array<FeetPhaseRow, kFeetPhaseCount> kRows = {{
    AnkleLaw::landing_pd, HipMode::com_x, {G::heel_height, G::toe_unload, G::heel_height}, 1, 3},
   {FeetPhase::straighten, "straighten", Phase::straighten, FootContact::flat, KneeLaw::landing,
    AnkleLaw::holds_com, HipMode::given, {G::heel_unload, G::toe_unload, G::heel_unload}, 0, 3},
+  // On the heel first, the compliant roll's guards are the toe's (as foot_roll's).
+  {FeetPhase::compliant_roll, "compliant_roll", Phase::landing, FootContact::toe_x,
+   KneeLaw::landing, AnkleLaw::landing_pd, HipMode::com_x,
+   {G::heel_height, G::toe_depth, G::toe_height, G::toe_compression}, 4, 4},
+  {FeetPhase::compliant_straighten, "compliant_straighten", Phase::landing, FootContact::toe_x,
+   KneeLaw::landing, AnkleLaw::holds_com_law, HipMode::given,
+   {G::toe_depth, G::toe_height, G::heel_depth, G::heel_height, G::toe_compression,
+    G::heel_compression}, 6, 4},
 }};
 // clang-format on
 constexpr bool rows_in_order() {
@@ -110,7 +131,8 @@ inline double ankle_torque(const AnkleControl& a, AnkleLaw law, double beta, dou
                            double beta_hold) {
   switch (law) {
     case AnkleLaw::passive:
-    case AnkleLaw::holds_com:  // solved by feet_dynamics, not a law of (β, β̇)
+    case AnkleLaw::holds_com:      // solved by feet_dynamics, not a law of (β, β̇)
+    case AnkleLaw::holds_com_law:  // a law of the whole state (feet_jump.cpp)
       return 0.0;
     case AnkleLaw::push:
       return std::clamp(a.flight_kp * (beta - a.push_foot_angle) + a.flight_kv * dbeta, 0.0,

@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "feet_compliant.hpp"
 #include "feet_dynamics.hpp"
 #include "feet_jump.hpp"
 #include "feet_phases.hpp"
@@ -41,12 +42,27 @@ struct Eval {
 class FeetJump {
  public:
   FeetJump(const Params& p, const FeetSampleSink& sink)
-      : p_(p), m_(make_feet_model(p.biped, p.biped.foot)), sink_(sink) {}
+      : p_(p),
+        m_(make_feet_model(p.biped, p.biped.foot)),
+        sink_(sink),
+        compliant_(p.sim.contact == ContactModel::compliant),
+        ground_(sole_point_ground(p.sim.ground)) {}
   Result run();
 
  private:
   const FeetPhaseRow& row() const { return feet_phase_row(phase_); }
-  FootContact contact() const { return phase_ == FeetPhase::foot_roll ? roll_ : row().contact; }
+  FootContact contact() const;
+  // On the compliant ground (feet_compliant.cpp): whether the phase is one of it, the guard of the
+  // row as the first contact point makes it (the heel's for the toe's where the heel came first),
+  // and what a step adds to the summary.
+  bool on_compliant() const { return phase_ >= FeetPhase::compliant_roll; }
+  FeetGuard mapped(FeetGuard g) const;
+  void compliant_step(double t0, double t1);
+  void compliant_mark(FeetGuard g, double t, const X& x, Phase from, const Sample& before);
+  void compliant_touch_down(double t, const X& x, Phase from, const Sample& before);
+  void compliant_strike(double t, const X& x, Phase from, const Sample& before);
+  void compliant_finish(const X& x);
+  double ground_power(const Vec6& q, const Vec6& qd, const FeetAccel& a) const;
   Eval eval(const X& x) const;
   void rhs(const X& x, X& dx) const;
   double guard(FeetGuard g, const X& x, const Eval& e) const;
@@ -83,14 +99,17 @@ class FeetJump {
   Result r_;
   FeetSummary f_;
   std::unique_ptr<FeetStepper> st_;
-  std::array<double, 3> g0_{};   // the watched guards' last values
-  std::array<bool, 3> armed_{};  // whether each has been positive in this phase
+  std::array<double, kMaxFeetGuards> g0_{};   // the watched guards' last values
+  std::array<bool, kMaxFeetGuards> armed_{};  // whether each has been positive in this phase
   std::int64_t k_sample_ = 0;
   mutable std::int64_t evals_ = 0;
   double beta_takeoff_ = 0;  // the foot's angle at take-off, held through the ascent
   double x_ref_ = 0;  // the vertical x_G is held to: 0, after touchdown the flat foot's ankle
   double yG0_ = 0, W_phase_start_ = 0, Wa_phase_start_ = 0, max_power_ = 0, max_residual_ = 0;
   bool done_ = false, touched_ = false, struck_ = false;
+  const bool compliant_;          // landing.contact = compliant
+  const CompliantGround ground_;  // one sole point's (sole_point_ground)
+  double x_contact_ = 0;          // the first contact point's x at touchdown (slip_target)
 };
 
 }  // namespace jumpsim::feet_detail

@@ -1,5 +1,6 @@
 // What a jump with feet reports beyond the paper's Summary (docs/feet.md): the foot's events, the
-// ankle's work and the two impacts of a landing toe (or heel) first.
+// ankle's work and the two impacts of a landing toe (or heel) first, or on the compliant ground
+// its two force peaks.
 #pragma once
 
 #include <array>
@@ -10,6 +11,23 @@
 #include "forward_summary.hpp"
 
 namespace jumpsim {
+
+// The compliant landing's part of the summary (FeetSummary::compliant).
+struct FeetCompliantSummary {
+  // The two force peaks of the total vertical force: the first over the roll (the first contact
+  // point alone: the forefoot on a toe-first landing), the second after the heel strike; N, and
+  // s after touchdown.
+  double peak_first = NAN, peak_first_t = NAN;
+  double peak_second = NAN, peak_second_t = NAN;
+  double max_penetration_toe = 0.0, max_penetration_heel = 0.0;  // m
+  // ∫ (F_toe ẏ_toe + F_heel ẏ_heel) dt from touchdown, J: the ground's work on the biped (its
+  // horizontal force does none: the point it holds does not move in x).
+  double ground_work = 0.0;
+  double ground_elastic_end = NAN;  // the elastic energy still stored at the end, J
+  // The energy the ground took: −ground_work less what it still stores, J.
+  double ground_dissipation = NAN;
+  double body_weight = NAN;  // M g, N
+};
 
 struct FeetSummary {
   double heel_off = NAN;      // s: the heel's reaction reaches 0 in the thrust
@@ -27,8 +45,9 @@ struct FeetSummary {
   double peak_after_first = NAN, peak_after_second = NAN;
   // The centre of pressure while the foot is flat, m, relative to the ankle's projection.
   double cop_min = NAN, cop_max = NAN;
-  double heel_rise_max = 0.0;             // largest height of the heel before take-off, m
-  std::optional<ForwardSummary> forward;  // forward jumps only (docs/forward.md)
+  double heel_rise_max = 0.0;                     // largest height of the heel before take-off, m
+  std::optional<ForwardSummary> forward;          // forward jumps only (docs/forward.md)
+  std::optional<FeetCompliantSummary> compliant;  // landing.contact = compliant only
 };
 
 }  // namespace jumpsim

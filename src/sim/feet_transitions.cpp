@@ -129,6 +129,15 @@ void FeetJump::act(FeetGuard g, double t, X& x) {
       return;
     case FeetPhase::straighten:
       return;
+    case FeetPhase::compliant_roll:
+      if (g == FeetGuard::heel_height)  // the other end (mapped): on the ground, no impact
+        compliant_strike(t, x, from, before);
+      else
+        compliant_mark(g, t, x, from, before);
+      return;
+    case FeetPhase::compliant_straighten:
+      compliant_mark(g, t, x, from, before);
+      return;
   }
 }
 
@@ -166,6 +175,7 @@ void FeetJump::touch_down(double t, X& x, Phase from, const Sample& before) {
   if (f_.forward)
     f_.forward->distance = sole_point(m_, q, toe_s(m_)).x() - f_.forward->takeoff_toe_x;
   touched_ = true;
+  if (compliant_) return compliant_touch_down(t, x, from, before);  // no impact (feet_compliant)
   impact(roll_, t, x, true);
   if (!done_) go(FeetPhase::foot_roll, "touchdown_" + f_.first_contact, t, x, from, before);
 }
@@ -198,6 +208,7 @@ void FeetJump::finish(double t, const X& x) {
   f_.ankle_share = S.W_total > 0 ? f_.W_ankle / S.W_total : NAN;
   const double Wt = S.W_by_phase[1];
   f_.ankle_thrust_share = Wt > 0 ? f_.W_ankle_by_phase[1] / Wt : NAN;
+  if (f_.compliant && touched_) compliant_finish(x);
   const Sample end = sample(t, x, eval(x));
   event("end", t, row().paper, end, end);
   r_.feet = f_;
