@@ -90,6 +90,7 @@ void feet_compliant_json(const FeetCompliantSummary& c, json& j) {
   j["landing_second_peak_after_touchdown_s"] = num(c.peak_second_t);
   j["max_penetration_toe_m"] = num(c.max_penetration_toe);
   j["max_penetration_heel_m"] = num(c.max_penetration_heel);
+  j["landing_first_compression_impulse_Ns"] = num(c.impulse_first);
   j["ground_work_J"] = num(c.ground_work);
   j["ground_dissipation_J"] = num(c.ground_dissipation);
 }

@@ -120,6 +120,13 @@ void FeetJump::compliant_step(double t0, double t1) {
     C.max_penetration_heel = std::max(C.max_penetration_heel, -sc.y_heel);
   }
   C.ground_work += work * (t1 - t0) / (3.0 * n);
+  if (std::isnan(r_.summary.landing.transient_end)) {  // the first compression's impulse
+    double I = 0.0;
+    for (int i = 0; i <= n; ++i)
+      I += (i == 0 || i == n ? 1.0 : i % 2 ? 4.0 : 2.0) * F[static_cast<std::size_t>(i)];
+    C.impulse_first =
+        (std::isnan(C.impulse_first) ? 0.0 : C.impulse_first) + I * (t1 - t0) / (3.0 * n);
+  }
   const auto k = static_cast<std::size_t>(std::max_element(F.begin(), F.end()) - F.begin());
   double tp = ts[k], Fp = F[k];
   if (k > 0 && k < n) {  // golden section on (t_{k−1}, t_{k+1})
@@ -162,6 +169,7 @@ void FeetJump::compliant_finish(const X& x) {
   L.time_to_peak = second ? C.peak_second_t : C.peak_first_t;
   L.max_penetration = std::max(C.max_penetration_toe, C.max_penetration_heel);
   L.ground_dissipation = C.ground_dissipation;
+  L.impulse = C.impulse_first;
   if (L.max_penetration > kWarnPenetration)
     r_.warnings.push_back(fmt::format(
         "the feet sink {:.1f} mm into the compliant ground (more than {:.0f} mm: beyond a "

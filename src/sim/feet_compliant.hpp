@@ -31,10 +31,17 @@ SoleContact sole_contact(const FeetModel& m, const CompliantGround& point_ground
 
 // The no-slip of the first contact point on the compliant ground: its ẍ = −2b ẋ − b² (x − x_c),
 // x_c its x at touchdown — a stiff, critically damped tangential spring that brings the point,
-// which meets the ground sliding (no impact stops it), to rest within a few 1/b.
-inline constexpr double kSlipRate = 100.0;  // b, 1/s
-inline double slip_target(double x, double dx, double x_contact) {
-  return -2.0 * kSlipRate * dx - kSlipRate * kSlipRate * (x - x_contact);
+// which meets the ground sliding (no impact stops it), to rest within a few 1/b. b is 100 1/s on
+// the default ground and scales as the contact's own rate, k^(1/(n+1)) (the Hunt–Crossley
+// compression time of a mass m at speed v is ∝ (m / (k v^(n−1)))^(1/(n+1))), so that as the
+// ground stiffens the point stops as fast as it sinks: the rigid impact's no-slip in the limit.
+inline constexpr double kSlipRate = 100.0;        // b at kSlipStiffness, 1/s
+inline constexpr double kSlipStiffness = 8.66e5;  // N/m^n, the default landing.compliant.stiffness
+inline double slip_rate(const CompliantGround& g) {  // g: the key's ground (not a point's)
+  return kSlipRate * std::pow(g.stiffness / kSlipStiffness, 1.0 / (g.exponent + 1.0));
+}
+inline double slip_target(double b, double x, double dx, double x_contact) {
+  return -2.0 * b * dx - b * b * (x - x_contact);
 }
 
 // The ankle's law after the heel strike on the compliant ground (AnkleLaw::holds_com_law): the

@@ -48,8 +48,8 @@ Eval FeetJump::eval(const X& x) const {
     in.F_toe = Vec2(0.0, sc.toe.F);
     in.F_heel = Vec2(0.0, sc.heel.F);
     const double s = roll_ == FootContact::toe ? toe_s(m_) : heel_s(m_);
-    in.slip_target =
-        slip_target(sole_point(m_, q, s).x(), (sole_jacobian(m_, q, s) * qd).x(), x_contact_);
+    in.slip_target = slip_target(slip_rate_, sole_point(m_, q, s).x(),
+                                 (sole_jacobian(m_, q, s) * qd).x(), x_contact_);
   }
   const CentreOfMass G = centre_of_mass(m_, q, qd);
   in.hip = r.hip;

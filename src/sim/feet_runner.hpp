@@ -46,7 +46,8 @@ class FeetJump {
         m_(make_feet_model(p.biped, p.biped.foot)),
         sink_(sink),
         compliant_(p.sim.contact == ContactModel::compliant),
-        ground_(sole_point_ground(p.sim.ground)) {}
+        ground_(sole_point_ground(p.sim.ground)),
+        slip_rate_(slip_rate(p.sim.ground)) {}
   Result run();
 
  private:
@@ -109,6 +110,7 @@ class FeetJump {
   bool done_ = false, touched_ = false, struck_ = false;
   const bool compliant_;          // landing.contact = compliant
   const CompliantGround ground_;  // one sole point's (sole_point_ground)
+  const double slip_rate_;        // b of slip_target
   double x_contact_ = 0;          // the first contact point's x at touchdown (slip_target)
 };
 

@@ -23,6 +23,9 @@ struct FeetCompliantSummary {
   // ∫ (F_toe ẏ_toe + F_heel ẏ_heel) dt from touchdown, J: the ground's work on the biped (its
   // horizontal force does none: the point it holds does not move in x).
   double ground_work = 0.0;
+  // ∫ F dt over the first compression of the first contact point (touchdown to its first
+  // max_penetration), N·s: the touchdown's impulse, beside the rigid ground's.
+  double impulse_first = NAN;
   double ground_elastic_end = NAN;  // the elastic energy still stored at the end, J
   // The energy the ground took: −ground_work less what it still stores, J.
   double ground_dissipation = NAN;
