@@ -35,7 +35,6 @@ struct CompliantRun {
   std::vector<Row> rows;
 };
 
-// sample_rate: rows per second (the energy balance integrates the joints' power over them).
 CompliantRun run_with_rows(const Params& p) {
   CompliantRun out;
   out.r = simulate_feet(p, [&out](const Sample& s, const FeetColumns& f) {
@@ -45,11 +44,7 @@ CompliantRun run_with_rows(const Params& p) {
 }
 
 const CompliantRun& default_run() {
-  static const CompliantRun run = [] {
-    Params p = compliant_params();
-    p.sim.sample_rate = 2e4;  // the energy balance's quadrature (KeepsTheEnergyBalance)
-    return run_with_rows(p);
-  }();
+  static const CompliantRun run = run_with_rows(compliant_params());
   return run;
 }
 
@@ -78,6 +73,14 @@ TEST(FeetCompliant, LandsToeThenHeelWithTwoPeaksInOrder) {
   EXPECT_GT(C.peak_second_t, hs - td);
   EXPECT_GT(C.peak_first, 0.0);
   EXPECT_GT(C.peak_second, C.peak_first);
+  // The compliant ground's markers: the toe's first compression ends in the roll, the heel's after
+  // the heel strike; the first is the landing section's transient end.
+  const double mt = event_time(r, "max_penetration_toe"),
+               mh = event_time(r, "max_penetration_heel");
+  EXPECT_GT(mt, td);
+  EXPECT_LT(mt, hs);
+  EXPECT_GT(mh, hs);
+  EXPECT_DOUBLE_EQ(r.summary.landing.transient_end, mt);
   // Each sole point sank, and its deepest is the landing section's.
   EXPECT_GT(C.max_penetration_toe, 0.0);
   EXPECT_GT(C.max_penetration_heel, 0.0);
@@ -117,7 +120,14 @@ TEST(FeetCompliant, ReactionsNeverPull) {
 // residual), and over the landing: Δ(T + V + V_s) = ∫ joints' power dt + the ground's work, whose
 // sign is that of a damper (the ground takes energy: what it took is its dissipation).
 TEST(FeetCompliant, KeepsTheEnergyBalance) {
-  const CompliantRun& run = default_run();
+  // The landing's transients (to 1.2 s: the heel strike at 1.089 s, the second peak at 1.104 s),
+  // sampled at 100 kHz for the trapezoidal rule on the joints' power (at 20 kHz it is 1.1 % off
+  // the ground's work, at 100 kHz 0.08 %: the stiff knee law's transients).
+  Params p = compliant_params();
+  p.sim.t_end = 1.2;
+  p.sim.sample_rate = 1e5;
+  const CompliantRun run = run_with_rows(p);
+  ASSERT_EQ(run.r.status, Status::ok) << run.r.message;
   const FeetCompliantSummary& C = *run.r.feet->compliant;
   EXPECT_LT(run.r.summary.power_balance_max_rel_residual, 1e-6);
   EXPECT_LT(C.ground_work, 0.0);
@@ -184,7 +194,8 @@ TEST(FeetCompliant, ConvergesToTheRigidLandingAsTheGroundStiffens) {
 }
 
 TEST(FeetCompliant, TheRigidLandingsOutputsDoNotHaveItsFields) {
-  const Result r = simulate_feet(load_config_file(jumpsim::testing::source_path("configs/feet.yaml")));
+  const Result r =
+      simulate_feet(load_config_file(jumpsim::testing::source_path("configs/feet.yaml")));
   ASSERT_TRUE(r.feet.has_value());
   EXPECT_FALSE(r.feet->compliant.has_value());
 }
