@@ -18,6 +18,13 @@ namespace jumpsim {
 
 namespace feet_detail {
 
+// On the unilateral ground (landing.contact = unilateral) the rigid landing's phases watch their
+// reactions too: the row's second guard in the roll (the first point's), both in straighten.
+int FeetJump::guard_count() const {
+  if (unilateral_ && (phase_ == FeetPhase::foot_roll || phase_ == FeetPhase::straighten)) return 2;
+  return row().guard_count;
+}
+
 FootContact FeetJump::contact() const {
   if (phase_ == FeetPhase::foot_roll) return roll_;
   if (on_compliant()) return roll_ == FootContact::toe ? FootContact::toe_x : FootContact::heel_x;
@@ -232,7 +239,7 @@ void FeetJump::observe(double t, const X& x, const Eval& e) {
 
 void FeetJump::arm(const X& y) {
   const Eval e = eval(y);
-  for (int i = 0; i < row().guard_count; ++i) {
+  for (int i = 0; i < guard_count(); ++i) {
     const auto k = static_cast<std::size_t>(i);
     g0_[k] = guard(row().guards[k], y, e);
     armed_[k] = g0_[k] > 0;
@@ -245,7 +252,7 @@ void FeetJump::enter_armed(double t, X& x) {
   for (;;) {
     arm(x);
     bool acted = false;
-    for (int i = 0; i < row().guard_count && !done_ && !acted; ++i) {
+    for (int i = 0; i < guard_count() && !done_ && !acted; ++i) {
       const FeetGuard g = row().guards[static_cast<std::size_t>(i)];
       const bool reaction = g == FeetGuard::heel_unload || g == FeetGuard::toe_unload;
       if (reaction && g0_[static_cast<std::size_t>(i)] < -1e-9 * m_.M * m_.g) {
@@ -263,7 +270,7 @@ std::optional<FeetGuard> FeetJump::locate(double t0, double t1, const X& x1, con
                                           double& te) {
   std::optional<FeetGuard> fired;
   te = std::min(t1, p_.sim.t_end);
-  for (int i = 0; i < row().guard_count; ++i) {
+  for (int i = 0; i < guard_count(); ++i) {
     const auto k = static_cast<std::size_t>(i);
     const FeetGuard g = row().guards[k];
     const double v1 = guard(g, x1, e1);
@@ -290,7 +297,7 @@ void FeetJump::accept(double t1, const X& x1, const Eval& e1) {
   emit_until(t1, true);
   observe(t1, x1, e1);
   if (slipped(t1, x1, e1)) return;
-  for (int i = 0; i < row().guard_count; ++i)
+  for (int i = 0; i < guard_count(); ++i)
     g0_[static_cast<std::size_t>(i)] = guard(row().guards[static_cast<std::size_t>(i)], x1, e1);
   const Vec6 q = q_of(x1);
   if (std::abs(q[kAlpha1]) > M_PI / 2 || std::abs(q[kAlpha2]) > M_PI / 2 ||

@@ -46,6 +46,7 @@ class FeetJump {
         m_(make_feet_model(p.biped, p.biped.foot)),
         sink_(sink),
         compliant_(p.sim.contact == ContactModel::compliant),
+        unilateral_(p.sim.contact == ContactModel::unilateral),
         ground_(sole_point_ground(p.sim.ground)),
         slip_rate_(slip_rate(p.sim.ground)) {}
   Result run();
@@ -53,6 +54,7 @@ class FeetJump {
  private:
   const FeetPhaseRow& row() const { return feet_phase_row(phase_); }
   FootContact contact() const;
+  int guard_count() const;  // of the row, or more on the unilateral ground
   // On the compliant ground (feet_compliant.cpp): whether the phase is one of it, the guard of the
   // row as the first contact point makes it (the heel's for the toe's where the heel came first),
   // and what a step adds to the summary.
@@ -109,6 +111,7 @@ class FeetJump {
   double yG0_ = 0, W_phase_start_ = 0, Wa_phase_start_ = 0, max_power_ = 0, max_residual_ = 0;
   bool done_ = false, touched_ = false, struck_ = false;
   const bool compliant_;          // landing.contact = compliant
+  const bool unilateral_;         // landing.contact = unilateral: a reaction at 0 is foot_lift
   const CompliantGround ground_;  // one sole point's (sole_point_ground)
   const double slip_rate_;        // b of slip_target
   double x_contact_ = 0;          // the first contact point's x at touchdown (slip_target)

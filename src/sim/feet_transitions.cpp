@@ -127,7 +127,12 @@ void FeetJump::act(FeetGuard g, double t, X& x) {
       else
         fail(Status::foot_lift, "the foot would lift off its first contact point", t, x);
       return;
-    case FeetPhase::straighten:
+    case FeetPhase::straighten:  // its guards watched on the unilateral ground only
+      fail(Status::foot_lift,
+           mapped(g) == FeetGuard::heel_unload
+               ? "the heel would lift off the ground (landing.contact: unilateral)"
+               : "the toe would lift off the ground (landing.contact: unilateral)",
+           t, x);
       return;
     case FeetPhase::compliant_roll:
       if (g == FeetGuard::heel_height)  // the other end (mapped): on the ground, no impact

@@ -87,15 +87,10 @@ void check_params(const Params& p) {
                           "not available where the biped has feet: rodas5p, rosenbrock4_eigen, "
                           "dopri5 or bulirsch_stoer",
                           {ParamId::foot_mass});
-    // The feet's landings (docs/feet.md): bilateral and compliant; the forward jump's own
-    // landing law (docs/forward.md) is built on the bilateral one alone.
-    if (p.sim.contact == ContactModel::unilateral ||
-        (p.sim.contact == ContactModel::compliant && forward_jump(p.control.forward)))
+    // The forward jump's own landing law (docs/forward.md) is built on the bilateral landing.
+    if (p.sim.contact != ContactModel::bilateral && forward_jump(p.control.forward))
       throw InvalidParams(ParamId::contact, std::string(enum_text(p.sim.contact)),
-                          p.sim.contact == ContactModel::unilateral
-                              ? "not available where the biped has feet: bilateral or compliant"
-                              : "not available for the forward jump: bilateral",
-                          {ParamId::foot_mass});
+                          "not available for the forward jump: bilateral", {ParamId::foot_mass});
   }
   // The forward jump is built on the feet (docs/forward.md): a point-footed biped has no ankle
   // to place the centre of pressure, so its lean is a fall and its push leaves the friction cone.

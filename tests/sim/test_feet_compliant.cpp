@@ -1,7 +1,8 @@
 // The compliant landing of the biped with feet (src/sim/feet_compliant.*, docs/feet.md):
 // configs/feet.yaml with landing.contact = compliant — its two force peaks in order (toe, then
 // heel), reactions that never pull, the ground's work against the energy balance, convergence to
-// the rigid landing as the ground stiffens, and the landings the feet refuse.
+// the rigid landing as the ground stiffens; the unilateral landing (a reaction at 0 ends the run)
+// and the landings the forward jump refuses.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -200,13 +201,38 @@ TEST(FeetCompliant, TheRigidLandingsOutputsDoNotHaveItsFields) {
   EXPECT_FALSE(r.feet->compliant.has_value());
 }
 
-TEST(FeetCompliant, TheUnilateralLandingAndTheForwardJumpsCompliantOneAreRefused) {
+// landing.contact = unilateral with feet: the rigid landing whose reactions are watched after
+// touchdown; the first to reach 0 ends the run (foot_lift). configs/feet.yaml's stiff knee law
+// pulls the toe's below 0 at the touchdown's first instant (docs/feet.md), so the run ends there;
+// the bilateral run goes on holding that foot down.
+TEST(FeetCompliant, OnTheUnilateralGroundAReactionAtZeroIsAFootLift) {
   Params p = compliant_params();
   p.sim.contact = ContactModel::unilateral;
-  EXPECT_THROW(check_params(p), InvalidParams);
+  const Result r = simulate_feet(p);
+  EXPECT_EQ(r.status, Status::foot_lift);
+  EXPECT_DOUBLE_EQ(r.summary.end, r.summary.touchdown);
+  EXPECT_GT(r.feet->I_first, 0.0);
+  p.sim.contact = ContactModel::bilateral;
+  const Result b = simulate_feet(p);
+  EXPECT_EQ(b.status, Status::ok);
+  EXPECT_LT(b.summary.R_y_min_after_touchdown, 0.0);
+  // With no ankle push the toe's reaction stays positive through the roll, to the heel strike;
+  // there the knee law's answer to the impact (docs/feet.md) pulls the heel's below 0 at once.
+  p.sim.contact = ContactModel::unilateral;
+  p.control.ankle.thrust_torque = 0.0;
+  const Result h = simulate_feet(p);
+  EXPECT_EQ(h.status, Status::foot_lift);
+  EXPECT_DOUBLE_EQ(h.summary.end, h.feet->heel_strike);
+  EXPECT_NE(h.message.find("heel"), std::string::npos) << h.message;
+}
+
+TEST(FeetCompliant, TheForwardJumpTakesTheBilateralLandingOnly) {
   Params f = load_config_file(jumpsim::testing::source_path("configs/forward.yaml"));
-  f.sim.contact = ContactModel::compliant;
-  EXPECT_THROW(check_params(f), InvalidParams);
+  EXPECT_NO_THROW(check_params(f));
+  for (const ContactModel c : {ContactModel::compliant, ContactModel::unilateral}) {
+    f.sim.contact = c;
+    EXPECT_THROW(check_params(f), InvalidParams);
+  }
   EXPECT_NO_THROW(check_params(compliant_params()));
 }
 
