@@ -51,6 +51,9 @@ FAILURE_FREE_EVENTS = {
     "apex", "touchdown", "liftoff", "max_penetration", "feet_leave", "feet_return", "end",
     # the jump with feet (docs/feet.md, src/sim/feet_phases.hpp)
     "heel_off", "touchdown_toe", "touchdown_heel", "heel_strike", "toe_strike",
+    # its compliant landing's markers (src/sim/feet_compliant.cpp)
+    "max_penetration_toe", "max_penetration_heel", "toe_leave", "heel_leave", "toe_return",
+    "heel_return",
 }
 
 
