@@ -1,6 +1,7 @@
 // The compliant landing of the biped with feet (landing.contact = compliant, docs/feet.md): the
-// Hunt–Crossley force of each sole point's own penetration, the compliant phases' guard values,
-// and what the summary keeps of it (the two force peaks, the penetrations, the ground's work).
+// Hunt–Crossley force of each sole point's own penetration, the first contact point's no-slip,
+// the ankle's law after the heel strike and the compliant phases' guard values (what the summary
+// keeps of it: FeetCompliantSummary, feet_summary.hpp).
 #pragma once
 
 #include <cmath>
