@@ -15,9 +15,11 @@
 
 namespace jumpsim {
 
-namespace {
-
 namespace fs = std::filesystem;
+
+// RunWriter::Impl holds one, so it has a name (a type of the anonymous namespace in a member's
+// type breaks a unity build: -Wsubobject-linkage).
+namespace run_outputs_detail {
 
 // An AtomicFile that counts and hashes the bytes written to it.
 struct HashedFile {
@@ -33,6 +35,11 @@ struct HashedFile {
   Sha256 hash;
   std::uint64_t bytes = 0;
 };
+
+}  // namespace run_outputs_detail
+using run_outputs_detail::HashedFile;
+
+namespace {
 
 // Rows go into one 64 KiB piece at a time; each full piece goes to the temporary file.
 constexpr std::size_t kPiece = std::size_t{1} << 16;
