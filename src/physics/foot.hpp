@@ -16,6 +16,12 @@ struct Foot {
   bool operator==(const Foot&) const = default;
 };
 
+// control.ankle.strategy: the jump with feet's own laws, or the paper's pivot on the foot (the
+// limit of a vanishing foot, docs/feet.md "The whole jump as the foot vanishes"): no push (Γa = 0
+// in the thrust), a take-off from flat feet where the heel's reaction reaches 0, and from the
+// first contact on the ankle locked, the foot a pivot on that sole point with x_G held over it.
+enum class AnkleStrategy { feet, pivot };
+
 // The ankle's laws (control.ankle.*, docs/feet.md), one per phase of the jump with feet: passive
 // (Γa = 0, the paper's pivot) in the crouch and after the heel strike, a plantar-flexion push in
 // the thrust, a PD on the foot's angle β in flight and while the foot rolls down to flat.
@@ -29,6 +35,7 @@ struct AnkleControl {
   double flight_kv = 20.0;          // N·m·s/rad
   double landing_kp = 50.0;         // the same to β^d = 0 (flat) from touchdown to heel strike
   double landing_kv = 10.0;
+  AnkleStrategy strategy = AnkleStrategy::feet;
   bool operator==(const AnkleControl&) const = default;
 };
 

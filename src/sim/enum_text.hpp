@@ -1,7 +1,7 @@
-// The text of the enumerations a configuration chooses (Integrator, ContactModel, LandingLaw): one
-// name list per enumeration, read by the one to-text (enum_text) and the one from-text
-// (enum_from_text), so the config file, `jumpsim keys`, summary.json and the Python module spell a
-// choice alike.
+// The text of the enumerations a configuration chooses (Integrator, ContactModel, LandingLaw,
+// AnkleStrategy): one name list per enumeration, read by the one to-text (enum_text) and the one
+// from-text (enum_from_text), so the config file, `jumpsim keys`, summary.json and the Python
+// module spell a choice alike.
 #pragma once
 
 #include <optional>
@@ -47,6 +47,14 @@ struct EnumNames<LandingLaw> {
   static constexpr EnumName<LandingLaw> list[] = {
       {LandingLaw::paper, "paper"},
       {LandingLaw::impedance, "impedance"},
+  };
+};
+
+template <>
+struct EnumNames<AnkleStrategy> {
+  static constexpr EnumName<AnkleStrategy> list[] = {
+      {AnkleStrategy::feet, "feet"},
+      {AnkleStrategy::pivot, "pivot"},
   };
 };
 

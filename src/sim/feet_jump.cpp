@@ -36,7 +36,13 @@ Eval FeetJump::eval(const X& x) const {
   FeetInput in;
   in.contact = contact();
   in.Gamma_b = e.Gb_act + e.Gb_s;
-  in.Gamma_a = ankle_torque(c.ankle, r.ankle, q[kBeta], qd[kBeta], beta_takeoff_);
+  // The paper's pivot has no push: the flat foot's ankle stays passive in the thrust.
+  const AnkleLaw law = pivot_ && r.ankle == AnkleLaw::push ? AnkleLaw::passive : r.ankle;
+  in.Gamma_a = ankle_torque(c.ankle, law, q[kBeta], qd[kBeta], beta_takeoff_);
+  if (pivot_ && phase_ == FeetPhase::foot_roll) {  // the ankle locked on the first contact
+    in.ankle = AnkleMode::locked;
+    in.ankle_target = -kAnkleLockRate * ankle_rate(qd);
+  }
   const CentreOfMass G = centre_of_mass(m_, q, qd);
   in.hip = r.hip;
   if (r.hip == HipMode::ankle_x) {
@@ -277,7 +283,9 @@ void FeetJump::at_event(std::optional<FeetGuard> fired, double te) {
   observe(te, xe, eval(xe));
   if (f_.forward && slipped(te, xe, eval(xe))) return;
   if (!fired) {
-    if (phase_ == FeetPhase::straighten) return finish(te, xe);
+    // The pivot strategy stands on its first contact point to t_end.
+    if (phase_ == FeetPhase::straighten || (pivot_ && phase_ == FeetPhase::foot_roll))
+      return finish(te, xe);
     fail(phase_ <= FeetPhase::crouch      ? Status::crouch_not_converged
          : phase_ <= FeetPhase::heel_rise ? Status::no_takeoff
                                           : Status::no_touchdown,

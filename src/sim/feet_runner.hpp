@@ -29,6 +29,9 @@ inline constexpr double kMomentumRate = 10.0;                 // k, 1/s
 inline constexpr double kFlightKp = 400.0, kFlightKv = 40.0;  // 1/s², 1/s
 // After the heel strike (straighten) the flat foot's ankle holds x_G over the sole's middle at
 // kAnkleComRate and the hip holds the trunk upright (trunk_pd; both in feet_phases.hpp).
+// control.ankle.strategy = pivot (the paper's pivot on the foot): from the first contact the ankle
+// is locked, its rate brought to 0 at this rate (φ̈a = −k φ̇a), the foot then a part of the shin.
+inline constexpr double kAnkleLockRate = 10.0;  // k, 1/s
 
 inline Vec6 q_of(const X& x) { return Eigen::Map<const Vec6>(x.data()); }
 inline Vec6 qd_of(const X& x) { return Eigen::Map<const Vec6>(x.data() + 6); }
@@ -90,6 +93,7 @@ class FeetJump {
   double beta_takeoff_ = 0;  // the foot's angle at take-off, held through the ascent
   double x_ref_ = 0;  // the vertical x_G is held to: 0, after touchdown the flat foot's ankle
   double yG0_ = 0, W_phase_start_ = 0, Wa_phase_start_ = 0, max_power_ = 0, max_residual_ = 0;
+  const bool pivot_ = p_.control.ankle.strategy == AnkleStrategy::pivot;
   bool done_ = false, touched_ = false, struck_ = false;
 };
 

@@ -41,7 +41,9 @@ void FeetJump::impact(FootContact after, double t, X& x, bool first) {
   const Vec6 q = q_of(x), qdm = qd_of(x);
   // At the heel strike the ankle takes the hip's part (it holds x_G in straighten): its impulse
   // keeps ẋ_G, the hip (a PD, finite) takes none.
-  const FeetImpact imp = first ? feet_impact(m_, q, qdm, after, HipMode::com_x, AnkleMode::given)
+  // The pivot strategy's ankle is locked at the first contact: its impulse keeps φ̇a.
+  const AnkleMode first_ankle = pivot_ ? AnkleMode::locked : AnkleMode::given;
+  const FeetImpact imp = first ? feet_impact(m_, q, qdm, after, HipMode::com_x, first_ankle)
                                : feet_impact(m_, q, qdm, after, HipMode::given, AnkleMode::com_x);
   const double I = imp.I_toe.y() + imp.I_heel.y();
   if (slipped_impulse(t, x, imp.I_toe + imp.I_heel)) return;
@@ -93,6 +95,14 @@ void FeetJump::act(FeetGuard g, double t, X& x) {
         // (the same energy group), with no heel_off.
         phase_ = FeetPhase::heel_rise;
         act(FeetGuard::toe_unload, t, x);
+        return;
+      }
+      if (g == FeetGuard::heel_unload && pivot_) {
+        // The paper's pivot leaves the ground flat: on a passive ankle the foot cannot carry the
+        // body on its toe (the centre of pressure stays under the ankle), so the heel's unloading
+        // is the feet's leaving (the toe's reaction, of the order of the foot's weight, with it).
+        phase_ = FeetPhase::heel_rise;  // the same energy group
+        take_off(t, x, from, before);
         return;
       }
       if (g == FeetGuard::heel_unload) {
@@ -154,8 +164,12 @@ void FeetJump::touch_down(double t, X& x, Phase from, const Sample& before) {
   roll_ = yt <= yh ? FootContact::toe : FootContact::heel;
   // x_G is then held over the ankle of the flat foot to come: the ankle is passive once the
   // foot is down, and the paper's pivot (a point under G) is what keeps the posture.
-  x_ref_ = roll_ == FootContact::toe ? sole_point(m_, q, toe_s(m_)).x() - m_.foot.toe
-                                     : sole_point(m_, q, heel_s(m_)).x() + m_.foot.heel;
+  // The pivot strategy holds it over the contact point itself, the paper's pivot.
+  const double x_toe = sole_point(m_, q, toe_s(m_)).x(), x_heel = sole_point(m_, q, heel_s(m_)).x();
+  if (pivot_)
+    x_ref_ = roll_ == FootContact::toe ? x_toe : x_heel;
+  else
+    x_ref_ = roll_ == FootContact::toe ? x_toe - m_.foot.toe : x_heel + m_.foot.heel;
   x[kAnkleY] -= std::min(yt, yh);  // the point exactly on the ground
   const double s = roll_ == FootContact::toe ? toe_s(m_) : heel_s(m_);
   r_.summary.impact_dy_minus = (sole_jacobian(m_, q, s) * qd_of(x)).y();

@@ -186,6 +186,13 @@ void add_ankle(std::vector<ParamRow>& t) {
       "kp of the same law to beta^d = 0 (flat), touchdown to heel strike", at_least(0), kFeet));
   t.push_back(number<c, a, &A::landing_kv>(ParamId::ankle_landing_kv, p + "landing_kv", "N·m·s/rad",
                                            "kv of that law", at_least(0), kFeet));
+  t.push_back(choice<c, a, &A::strategy>(
+      ParamId::ankle_strategy, p + "strategy",
+      "feet (the push, the heel rise, the landing's roll to flat and the ankle strategy) or pivot "
+      "(the paper's pivot on the foot, the limit of a vanishing foot: no push, a take-off from "
+      "flat "
+      "feet, from touchdown the ankle locked and the foot a pivot on its first contact point)",
+      kFeet));
   add_forward(t);
 }
 

@@ -67,6 +67,7 @@ enum class ParamId : std::uint8_t {
   ankle_flight_kv,
   ankle_landing_kp,
   ankle_landing_kv,
+  ankle_strategy,
   forward_acceleration,
   forward_lean,
   k_knee,
