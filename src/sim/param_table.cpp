@@ -30,10 +30,12 @@ struct Traits {
   bool config_key = true;
   bool feet_only = false;
   bool forward_only = false;
+  bool only_if_set = false;
 };
 constexpr Traits kAfterCrouch{true, std::nullopt, true};
 constexpr Traits kFeet{false, std::nullopt, true, true};
 constexpr Traits kForward{false, std::nullopt, true, false, true};
+constexpr Traits kFeetIfSet{false, std::nullopt, true, true, false, true};
 
 // The field that the members M... lead to from a Params: (p.*M1).*M2 ...
 template <auto... M>
@@ -59,6 +61,7 @@ ParamRow row(ParamId id, ParamKind kind, std::string path, std::string unit, std
   r.config_key = traits.config_key;
   r.feet_only = traits.feet_only;
   r.forward_only = traits.forward_only;
+  r.only_if_set = traits.only_if_set;
   r.copy = [](Params& to, const Params& from) { field<M...>(to) = field<M...>(from); };
   return r;
 }
@@ -192,7 +195,7 @@ void add_ankle(std::vector<ParamRow>& t) {
       "(the paper's pivot on the foot, the limit of a vanishing foot: no push, a take-off from "
       "flat "
       "feet, from touchdown the ankle locked and the foot a pivot on its first contact point)",
-      kFeet));
+      kFeetIfSet));
   add_forward(t);
 }
 
@@ -395,7 +398,15 @@ bool written_feet_keys(const Params& p) {
 bool written_forward_keys(const Params& p) { return p.control.forward != ForwardControl{}; }
 
 WrittenKeys written_keys(const Params& p) {
-  return {written_feet_keys(p), written_forward_keys(p)};
+  WrittenKeys w{written_feet_keys(p), written_forward_keys(p), {}};
+  static const Params defaults{};
+  for (const ParamRow& r : param_table()) {
+    if (!r.only_if_set) continue;
+    const bool differs = r.kind == ParamKind::choice ? r.get_text(p) != r.get_text(defaults)
+                                                     : r.get(p) != r.get(defaults);
+    w.set[static_cast<std::size_t>(r.id)] = differs;
+  }
+  return w;
 }
 
 const ParamRow& param_row(ParamId id) { return param_table()[static_cast<std::size_t>(id)]; }

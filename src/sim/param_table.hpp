@@ -6,6 +6,7 @@
 // Params' own (read through the row's accessor from Params{}).
 #pragma once
 
+#include <bitset>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -132,6 +133,9 @@ struct ParamRow {
   // A key of the forward jump (control.forward.*, landing.friction): shown only where
   // written_forward_keys (the vertical jumps' files keep their bytes).
   bool forward_only = false;
+  // Shown only where its value is not its default (control.ankle.strategy: the files of the runs
+  // that keep the jump with feet's own laws keep their bytes).
+  bool only_if_set = false;
 
   // Accessors, of the kind's: number rows get/set, integer rows get_int/set_int (and get, the
   // count as a number, for its range), choice rows get_text/set_text (false for a text that is
@@ -150,11 +154,14 @@ struct ParamRow {
 bool written_feet_keys(const Params& p);
 // Whether they show the forward_only keys: one of them is not its default (docs/forward.md).
 bool written_forward_keys(const Params& p);
-// Which keys a config or summary of p shows: written_feet_keys and written_forward_keys, once.
+// Which keys a config or summary of p shows: written_feet_keys and written_forward_keys, once,
+// and the only_if_set rows that p sets.
 struct WrittenKeys {
   bool feet = false, forward = false;
+  std::bitset<kParamCount> set;  // the only_if_set rows whose value is not the default
   bool shows(const ParamRow& r) const {
-    return (feet || !r.feet_only) && (forward || !r.forward_only);
+    return (feet || !r.feet_only) && (forward || !r.forward_only) &&
+           (!r.only_if_set || set[static_cast<std::size_t>(r.id)]);
   }
 };
 WrittenKeys written_keys(const Params& p);

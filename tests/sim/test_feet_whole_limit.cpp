@@ -124,10 +124,15 @@ TEST(FeetWholeLimit, TheStrategyIsAKeyOfTheParameterTable) {
   EXPECT_EQ(row.path, "control.ankle.strategy");
   EXPECT_EQ(row.kind, ParamKind::choice);
   EXPECT_TRUE(row.feet_only);
-  Params p = paper_params();
+  Params p = load_config_file(jumpsim::testing::source_path("configs/feet.yaml"));
   EXPECT_EQ(row.get_text(p), "feet");  // the default: the jump with feet's own laws
+  // Configs and summaries show it only where set (the feet runs' files keep their bytes), beside
+  // the other ankle keys, which a run with feet shows.
+  EXPECT_FALSE(written_keys(p).shows(row));
+  EXPECT_TRUE(written_keys(p).shows(param_row(ParamId::ankle_landing_kv)));
   ASSERT_TRUE(row.set_text(p, "pivot"));
   EXPECT_EQ(p.control.ankle.strategy, AnkleStrategy::pivot);
+  EXPECT_TRUE(written_keys(p).shows(row));
   EXPECT_FALSE(row.set_text(p, "hip"));
   EXPECT_EQ(p.control.ankle.strategy, AnkleStrategy::pivot);
 }
