@@ -49,7 +49,9 @@ Eval FeetJump::eval(const X& x) const {
   FeetInput in;
   in.contact = contact();
   in.Gamma_b = e.Gb_act + e.Gb_s;
-  in.Gamma_a = ankle_torque(c.ankle, r.ankle, q[kBeta], qd[kBeta], beta_takeoff_);
+  // The paper's pivot has no push: the flat foot's ankle stays passive in the thrust.
+  const AnkleLaw law = pivot_ && r.ankle == AnkleLaw::push ? AnkleLaw::passive : r.ankle;
+  in.Gamma_a = ankle_torque(c.ankle, law, q[kBeta], qd[kBeta], beta_takeoff_);
   if (on_compliant()) {  // the Hunt–Crossley force of each sole point (feet_compliant.hpp)
     const SoleContact sc = sole_contact(m_, ground_, q, qd);
     in.F_toe = Vec2(0.0, sc.toe.F);
@@ -57,6 +59,10 @@ Eval FeetJump::eval(const X& x) const {
     const double s = roll_ == FootContact::toe ? toe_s(m_) : heel_s(m_);
     in.slip_target = slip_target(slip_rate_, sole_point(m_, q, s).x(),
                                  (sole_jacobian(m_, q, s) * qd).x(), x_contact_);
+  }
+  if (pivot_ && phase_ == FeetPhase::foot_roll) {  // the ankle locked on the first contact
+    in.ankle = AnkleMode::locked;
+    in.ankle_target = -kAnkleLockRate * ankle_rate(qd);
   }
   const CentreOfMass G = centre_of_mass(m_, q, qd);
   in.hip = r.hip;
@@ -313,7 +319,9 @@ void FeetJump::at_event(std::optional<FeetGuard> fired, double te) {
   observe(te, xe, eval(xe));
   if (f_.forward && slipped(te, xe, eval(xe))) return;
   if (!fired) {
-    if (phase_ == FeetPhase::straighten || phase_ == FeetPhase::compliant_straighten)
+    // The pivot strategy stands on its first contact point to t_end.
+    if (phase_ == FeetPhase::straighten || phase_ == FeetPhase::compliant_straighten ||
+        (pivot_ && phase_ == FeetPhase::foot_roll))
       return finish(te, xe);
     fail(phase_ <= FeetPhase::crouch      ? Status::crouch_not_converged
          : phase_ <= FeetPhase::heel_rise ? Status::no_takeoff

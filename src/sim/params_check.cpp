@@ -91,6 +91,15 @@ void check_params(const Params& p) {
     if (p.sim.contact != ContactModel::bilateral && forward_jump(p.control.forward))
       throw InvalidParams(ParamId::contact, std::string(enum_text(p.sim.contact)),
                           "not available for the forward jump: bilateral", {ParamId::foot_mass});
+    // The pivot strategy (the limit of a vanishing foot) stands on its first contact point on the
+    // rigid ground, with the paper's laws: neither the compliant landing nor the forward push.
+    if (p.control.ankle.strategy == AnkleStrategy::pivot &&
+        (p.sim.contact != ContactModel::bilateral || forward_jump(p.control.forward)))
+      throw InvalidParams(ParamId::ankle_strategy, "pivot",
+                          "only for the vertical jump on the bilateral landing (" +
+                              path(ParamId::contact) + ": bilateral, " +
+                              path(ParamId::forward_acceleration) + ": 0)",
+                          {ParamId::contact, ParamId::forward_acceleration});
   }
   // The forward jump is built on the feet (docs/forward.md): a point-footed biped has no ankle
   // to place the centre of pressure, so its lean is a fall and its push leaves the friction cone.
