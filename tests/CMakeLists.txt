@@ -4,6 +4,9 @@ include(GoogleTest)
 # Every tests/<layer>/test_*.cpp mirrors one file of src/<layer>/ and joins one test binary.
 file(GLOB_RECURSE JUMPSIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(jumpsim_tests ${JUMPSIM_TEST_SOURCES})
+# Each test file keeps its helpers in an anonymous namespace (paper_model, Row, feet_params, ...):
+# in a unity build (scripts/sanitize.sh) they would collide, so the tests compile file by file.
+set_target_properties(jumpsim_tests PROPERTIES UNITY_BUILD OFF)
 target_link_libraries(jumpsim_tests PRIVATE jumpsim_cli GTest::gtest_main jumpsim_warnings)
 target_include_directories(jumpsim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src/sim/steppers)
 target_compile_definitions(jumpsim_tests PRIVATE
