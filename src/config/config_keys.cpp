@@ -60,6 +60,15 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
   return prev[b.size()];
 }
 
+namespace {
+
+// |a| − |b| in size: a lower bound of their edit distance.
+std::size_t length_gap(std::string_view a, std::string_view b) {
+  return a.size() > b.size() ? a.size() - b.size() : b.size() - a.size();
+}
+
+}  // namespace
+
 bool is_section(std::string_view path) {
   for (const Entry& e : table()) {
     const std::string& k = e.spec.path;
@@ -94,7 +103,8 @@ std::optional<std::string> suggest_name(std::string_view wrong,
   std::optional<std::string> best;
   std::size_t best_d = std::max<std::size_t>(2, wrong.size() / 4) + 1;
   for (const std::string& n : names)
-    if (const std::size_t d = edit_distance(wrong, n); d < best_d) {
+    if (const std::size_t d = length_gap(wrong, n) < best_d ? edit_distance(wrong, n) : best_d;
+        d < best_d) {
       best_d = d;
       best = n;
     }
@@ -124,14 +134,16 @@ std::optional<std::string> suggest_key(std::string_view wrong) {
   for (const std::string& c : cands) {
     const auto [cparent, cleaf] = split(c);
     // Each comparison counts only within its own limit: about one edit in four characters.
+    // A length gap beyond the limit is a distance beyond it: no need to compute it (a pasted
+    // 100 kB key would cost seconds of edit distances).
     std::size_t d = std::numeric_limits<std::size_t>::max();
-    if (const std::size_t df = edit_distance(wrong, c);
-        df <= std::max<std::size_t>(2, wrong.size() / 4))
-      d = df;
+    if (const std::size_t lim = std::max<std::size_t>(2, wrong.size() / 4);
+        length_gap(wrong, c) <= lim)
+      if (const std::size_t df = edit_distance(wrong, c); df <= lim) d = df;
     if (cparent != wparent) {
-      if (const std::size_t dl = edit_distance(wleaf, cleaf);
-          dl <= std::max<std::size_t>(1, wleaf.size() / 4))
-        d = std::min(d, dl + 2);
+      if (const std::size_t lim = std::max<std::size_t>(1, wleaf.size() / 4);
+          length_gap(wleaf, cleaf) <= lim)
+        if (const std::size_t dl = edit_distance(wleaf, cleaf); dl <= lim) d = std::min(d, dl + 2);
     }
     if (d < best_d) {
       best_d = d;
