@@ -286,6 +286,27 @@ def parse_formats(text, allowed=("png", "svg", "pdf")):
     return list(dict.fromkeys(fmts))
 
 
+def parse_sweep_figure_args(prog, description, argv, default_dpi):
+    """The command line of a figure drawn from a sweep's results.csv (plot_sweep.py,
+    plot_forward_sweep.py): the CSV, --out, --format, --dpi and --quiet; a bad --dpi or --format
+    is an InputError."""
+    import argparse
+
+    p = argparse.ArgumentParser(prog=prog, description=description)
+    p.add_argument("results", metavar="results.csv", help="sweep results CSV")
+    p.add_argument("--out", metavar="FIGDIR", help="output directory (default: next to the "
+                                                   "CSV, in figures/)")
+    p.add_argument("--format", default="png,svg", help="comma-separated: png, svg, pdf "
+                                                       "(default png,svg)")
+    p.add_argument("--dpi", type=float, default=default_dpi, help="raster resolution")
+    p.add_argument("--quiet", action="store_true", help="do not list the files written")
+    args = p.parse_args(argv)
+    if not (args.dpi > 0 and math.isfinite(args.dpi)):
+        raise InputError("--dpi", "must be a positive number")
+    args.formats = parse_formats(args.format)
+    return args
+
+
 def ensure_dir(path):
     try:
         os.makedirs(path, exist_ok=True)

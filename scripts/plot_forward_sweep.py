@@ -16,35 +16,20 @@ file and the problem, exit status 2.
 This file is the command line; the figure is drawn by scripts/jumpsim_plot/forward_sweep.py.
 """
 
-import argparse
-import math
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 import jumpsim_plotlib as jl  # noqa: E402  (checks numpy/matplotlib, selects Agg)
-from jumpsim_plotlib import InputError  # noqa: E402
 from jumpsim_plot import forward_sweep, style  # noqa: E402
 
 PROG = "plot_forward_sweep.py"
 
 
 def parse_args(argv):
-    p = argparse.ArgumentParser(prog=PROG, description="Draw the forward jump's Fig. 11 from "
-                                                       "jumpsim sweep results.")
-    p.add_argument("results", metavar="results.csv", help="sweep results CSV")
-    p.add_argument("--out", metavar="FIGDIR", help="output directory (default: next to the "
-                                                   "CSV, in figures/)")
-    p.add_argument("--format", default="png,svg", help="comma-separated: png, svg, pdf "
-                                                       "(default png,svg)")
-    p.add_argument("--dpi", type=float, default=style.DEFAULT_DPI, help="raster resolution")
-    p.add_argument("--quiet", action="store_true", help="do not list the files written")
-    args = p.parse_args(argv)
-    if not (args.dpi > 0 and math.isfinite(args.dpi)):
-        raise InputError("--dpi", "must be a positive number")
-    args.formats = jl.parse_formats(args.format)
-    return args
+    return jl.parse_sweep_figure_args(PROG, "Draw the forward jump's Fig. 11 from jumpsim sweep results.", argv,
+                                      style.DEFAULT_DPI)
 
 
 def main(argv=None):

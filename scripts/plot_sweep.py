@@ -18,8 +18,6 @@ one line each. Values the paper states as numbers are overlaid as markers labell
 Bad input: one line on stderr naming the file and the problem, exit status 2.
 """
 
-import argparse
-import math
 import os
 import sys
 
@@ -72,20 +70,8 @@ FIGURES = [
 
 
 def parse_args(argv):
-    p = argparse.ArgumentParser(prog=PROG, description="Draw the paper's Figs. 11-13 from "
-                                                       "jumpsim sweep results.")
-    p.add_argument("results", metavar="results.csv", help="sweep results CSV")
-    p.add_argument("--out", metavar="FIGDIR", help="output directory (default: next to the "
-                                                   "CSV, in figures/)")
-    p.add_argument("--format", default="png,svg", help="comma-separated: png, svg, pdf "
-                                                       "(default png,svg)")
-    p.add_argument("--dpi", type=float, default=style.DEFAULT_DPI, help="raster resolution")
-    p.add_argument("--quiet", action="store_true", help="do not list the files written")
-    args = p.parse_args(argv)
-    if not (args.dpi > 0 and math.isfinite(args.dpi)):
-        raise InputError("--dpi", "must be a positive number")
-    args.formats = jl.parse_formats(args.format)
-    return args
+    return jl.parse_sweep_figure_args(PROG, "Draw the paper's Figs. 11-13 from jumpsim sweep results.", argv,
+                                      style.DEFAULT_DPI)
 
 
 def read_results(path):
